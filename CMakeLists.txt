@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.21)
+project(splinepace VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Sample points on cubic splines with spacing that follows a rule")
+
+option(SPLINEPACE_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(SPLINEPACE_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(SPLINEPACE_BUILD_CLI "Build the splinepace command" ${PROJECT_IS_TOP_LEVEL})
+option(SPLINEPACE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+set(SPLINEPACE_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+include(GNUInstallDirs)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings live on an interface target so that they apply to our code only.
+add_library(splinepace_warnings INTERFACE)
+target_compile_options(splinepace_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow)
+if(SPLINEPACE_WARNINGS_AS_ERRORS)
+  target_compile_options(splinepace_warnings INTERFACE -Werror)
+endif()
+
+add_library(splinepace_sanitizers INTERFACE)
+if(SPLINEPACE_SANITIZE)
+  target_compile_options(splinepace_sanitizers INTERFACE -fsanitize=${SPLINEPACE_SANITIZE} -fno-omit-frame-pointer
+                                                         -fno-sanitize-recover=all)
+  target_link_options(splinepace_sanitizers INTERFACE -fsanitize=${SPLINEPACE_SANITIZE})
+endif()
+
+# ---- core library -------------------------------------------------------------------------
+add_library(splinepace
+  src/arc_length.cpp
+  src/cubic_spline.cpp
+  src/measures.cpp
+  src/placement.cpp
+  src/rules.cpp)
+add_library(splinepace::splinepace ALIAS splinepace)
+target_include_directories(splinepace PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(splinepace PUBLIC cxx_std_20)
+target_link_libraries(splinepace PRIVATE $<BUILD_INTERFACE:splinepace_warnings>
+                                 PUBLIC $<BUILD_INTERFACE:splinepace_sanitizers>)
+
+# ---- I/O library (CSV, JSON, output files): not part of the core ----------------------------
+find_package(nlohmann_json 3 REQUIRED)
+add_library(splinepace_io
+  io/src/csv.cpp
+  io/src/points.cpp
+  io/src/samples.cpp
+  io/src/text.cpp)
+add_library(splinepace::io ALIAS splinepace_io)
+target_include_directories(splinepace_io PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(splinepace_io PUBLIC splinepace nlohmann_json::nlohmann_json
+                                    PRIVATE $<BUILD_INTERFACE:splinepace_warnings>)
+
+# ---- command line ---------------------------------------------------------------------------
+if(SPLINEPACE_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  add_executable(splinepace_cli tools/cli/main.cpp tools/cli/commands.cpp)
+  set_target_properties(splinepace_cli PROPERTIES OUTPUT_NAME splinepace)
+  target_link_libraries(splinepace_cli PRIVATE splinepace_io CLI11::CLI11 splinepace_warnings)
+endif()
+
+if(SPLINEPACE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(SPLINEPACE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(splinepace_bench fit_bench.cpp place_bench.cpp)
+target_link_libraries(splinepace_bench PRIVATE splinepace benchmark::benchmark_main splinepace_warnings)

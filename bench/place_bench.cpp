@@ -1,0 +1,33 @@
+// Constant-speed placement with the exact method: N = 10^4 random-walk points and
+// M = 10^6 samples (the core issue's case), reported as ns per sample.
+#include <benchmark/benchmark.h>
+
+#include "bench_curves.hpp"
+#include "splinepace/arc_length.hpp"
+#include "splinepace/cubic_spline.hpp"
+#include "splinepace/placement.hpp"
+#include "splinepace/rules.hpp"
+
+static void BM_PlaceUniformExact(benchmark::State& state) {
+  const auto pts = bench::random_walk(static_cast<std::size_t>(state.range(0)));
+  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
+  const splinepace::ArcLengthTable<2> table(spline);
+  const auto count = static_cast<std::size_t>(state.range(1));
+  const double length = table.path_length();
+  for (auto _ : state) {
+    splinepace::ExactPlacer<2> placer(table);
+    double sink = 0;
+    for (std::size_t k = 1; k <= count; ++k) sink += placer.place(splinepace::uniform_target(k, count, length)).t;
+    benchmark::DoNotOptimize(sink);
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(count));
+  state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(count),
+                                                       benchmark::Counter::kIsIterationInvariantRate |
+                                                           benchmark::Counter::kInvert);
+  state.SetComplexityN(static_cast<int64_t>(count));
+}
+BENCHMARK(BM_PlaceUniformExact)
+    ->Args({10000, 1000000})
+    ->Args({10000, 100000})
+    ->Args({10000, 10000})
+    ->Unit(benchmark::kMillisecond);

@@ -1,0 +1,89 @@
+// Exact arc length of a CubicSpline<D>: s(tau) = integral of |P'(t)| dt, and its inverse.
+//
+// Each segment is cut into panels on which the 8-point Gauss–Legendre rule is accurate to
+// about 1e-15 of the segment length. Panels are found once, adaptively (a panel is kept
+// when the rule over it agrees with the rule over its two halves), after first cutting
+// at the minima of the speed |P'(t)|: at a cusp the speed has a kink there (|P'| ~ |t - t0|),
+// and on either side it is smooth again. Panel-start arc lengths are summed with
+// compensation. Any length inside a panel is then one 8-point rule from the panel start,
+// which is at least as accurate as the panel's own rule. Total error <= 1e-14 L.
+//
+// The inverse tau(s) finds the panel by binary search and solves s(t) = s by a Newton
+// iteration safeguarded by bisection on the panel's bracket.
+//
+// Complexity: build O(n) (times the panels per segment, 1 for most segments); s(tau) and
+// tau(s) O(log n).
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "splinepace/cubic_spline.hpp"
+
+namespace splinepace {
+
+/// The 8-point Gauss–Legendre rule on [-1, 1] (nodes ascending).
+struct GaussLegendre8 {
+  std::array<double, 8> node;
+  std::array<double, 8> weight;
+};
+const GaussLegendre8& gauss_legendre8();
+
+/// Arc length of segment `seg` over its local interval [t0, t1] by one 8-point rule.
+template <int D>
+double gauss_arc_length(const Segment<D>& seg, double t0, double t1);
+
+/// Arc-length table of a spline. Holds a pointer to the spline: the spline must outlive it.
+template <int D>
+class ArcLengthTable {
+ public:
+  /// @throws Error (degenerate_geometry) if a length is not finite.
+  explicit ArcLengthTable(const CubicSpline<D>& spline);
+
+  const CubicSpline<D>& spline() const { return *spline_; }
+  /// Length of the sampled range P_1..P_n (the run-out of an additional point excluded).
+  double path_length() const { return knot_length_[spline_->path_segment_count()]; }
+  /// Length of every segment, run-out included.
+  double total_length() const { return knot_length_.back(); }
+  /// Arc length from P_1 to the start of each segment (size segments + 1).
+  std::span<const double> knot_lengths() const { return knot_length_; }
+  double segment_length(std::size_t segment) const { return knot_length_[segment + 1] - knot_length_[segment]; }
+  std::size_t panel_count() const { return panel_t_.size(); }
+
+  /// s at (segment, t).
+  double length_at(SegmentParam at) const;
+  /// s(tau) for tau in [0, knots().back()].
+  double length_at(double tau) const { return length_at(spline_->locate(tau)); }
+  /// The point at arc length s in [0, total_length()]: tau(s) as (segment, t).
+  /// @throws Error (invalid_argument) for s outside that range or not finite.
+  SegmentParam param_at(double s) const;
+
+  // Panel access for the placement methods: panel p lies in segment panel_segment(p),
+  // spans local [panel_start(p), panel_end(p)] and starts at arc length panel_length(p).
+  std::size_t first_panel(std::size_t segment) const { return segment_panel_[segment]; }
+  std::size_t panel_segment(std::size_t p) const { return panel_seg_[p]; }
+  double panel_start(std::size_t p) const { return panel_t_[p]; }
+  double panel_end(std::size_t p) const {
+    return p + 1 < panel_t_.size() && panel_seg_[p + 1] == panel_seg_[p] ? panel_t_[p + 1]
+                                                                         : spline_->segments()[panel_seg_[p]].h;
+  }
+  double panel_length(std::size_t p) const { return panel_s_[p]; }
+  double panel_end_length(std::size_t p) const {
+    return p + 1 < panel_s_.size() ? panel_s_[p + 1] : knot_length_.back();
+  }
+  /// The panel whose arc-length range holds s (the last one for s = total_length()).
+  std::size_t panel_of_length(double s) const;
+  /// The panel of segment `segment` whose parameter range holds t.
+  std::size_t panel_of_param(std::size_t segment, double t) const;
+
+ private:
+  const CubicSpline<D>* spline_;
+  std::vector<double> knot_length_;
+  std::vector<std::size_t> segment_panel_;  // first panel of each segment (+ sentinel)
+  std::vector<std::size_t> panel_seg_;
+  std::vector<double> panel_t_;
+  std::vector<double> panel_s_;
+};
+
+}  // namespace splinepace

@@ -1,0 +1,61 @@
+// Realization of target arc lengths on the curve ([HN] §3-2): find the point at arc length
+// L_k from P_1 for each target.
+//
+// Method::exact inverts the exact arc length of arc_length.hpp. It marches: the panel of
+// the previous sample is reused when the next target lies in it, and the Newton iteration
+// on s(t) - L = 0 (s by one 8-point Gauss–Legendre rule from the panel start) starts from a
+// second-order Taylor prediction t_prev + dL/v - v' dL^2/(2 v^3) and takes Halley steps,
+// safeguarded by bisection on the panel, stopping when the predicted next correction is
+// below rounding. Targets may come in any order; increasing ones cost amortized O(1).
+// Deviation from [HN]: the paper's method replaces arc length by a linearization of
+// eq. (7) and a Euclidean distance; this method is exact to rounding instead.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "splinepace/arc_length.hpp"
+#include "splinepace/cubic_spline.hpp"
+
+namespace splinepace {
+
+enum class Method {
+  exact,  ///< exact arc-length inversion (to rounding)
+};
+
+/// One placed sample.
+template <int D>
+struct Sample {
+  std::size_t segment;  ///< 0-based segment index (printed 1-based)
+  double t;             ///< local parameter in [0, h_segment]
+  double tau;           ///< global parameter
+  Vec<D> point;
+  double s;       ///< exact arc length from P_1 at the sample
+  double target;  ///< the requested arc length L_k
+};
+
+/// Places targets one at a time, keeping the state of the march between calls.
+/// Holds a pointer to the table: the table (and its spline) must outlive the placer.
+template <int D>
+class ExactPlacer {
+ public:
+  explicit ExactPlacer(const ArcLengthTable<D>& table);
+
+  /// The sample at arc length `target` in [0, path length]. The target 0 gives P_1 and the
+  /// path length gives P_n exactly (for a closed curve, P_1 as the end of the last segment).
+  /// @throws Error (invalid_argument) for a target outside that range or not finite.
+  Sample<D> place(double target);
+
+ private:
+  const ArcLengthTable<D>* table_;
+  std::size_t panel_ = 0;
+  double t_ = 0.0;  // parameter of the previous sample (inside panel_)
+  double s_ = 0.0;  // its arc length
+};
+
+/// Places every target with ExactPlacer.
+template <int D>
+std::vector<Sample<D>> place_exact(const ArcLengthTable<D>& table, std::span<const double> targets);
+
+}  // namespace splinepace

@@ -1,0 +1,11 @@
+// Umbrella header: everything in the splinepace core library.
+#pragma once
+
+#include "splinepace/arc_length.hpp"
+#include "splinepace/cubic_spline.hpp"
+#include "splinepace/error.hpp"
+#include "splinepace/measures.hpp"
+#include "splinepace/placement.hpp"
+#include "splinepace/rules.hpp"
+#include "splinepace/vec.hpp"
+#include "splinepace/version.hpp"

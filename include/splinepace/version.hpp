@@ -1,0 +1,9 @@
+// The library version (kept in step with the CMake project version).
+#pragma once
+
+namespace splinepace {
+inline constexpr int version_major = 0;
+inline constexpr int version_minor = 1;
+inline constexpr int version_patch = 0;
+inline constexpr const char* version_string = "0.1.0";
+}  // namespace splinepace

@@ -1,0 +1,122 @@
+#include "splinepace/io/csv.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+#include "splinepace/error.hpp"
+#include "splinepace/io/text.hpp"
+
+namespace splinepace::io {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+enum class Parsed { number, not_a_number, out_of_range, not_finite };
+
+Parsed parse_double(std::string_view field, double& value) {
+  if (!field.empty() && field.front() == '+') field.remove_prefix(1);
+  if (field.empty()) return Parsed::not_a_number;
+  const auto r = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (r.ec == std::errc::result_out_of_range) return Parsed::out_of_range;
+  if (r.ec != std::errc() || r.ptr != field.data() + field.size()) return Parsed::not_a_number;
+  if (!std::isfinite(value)) return Parsed::not_finite;
+  return Parsed::number;
+}
+
+/// Splits a content line into trimmed fields, stopping with an error past max fields.
+bool split_fields(std::string_view line, std::vector<std::string_view>& fields, std::size_t max) {
+  fields.clear();
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    if (fields.size() > max) return false;
+    if (comma == std::string_view::npos) return true;
+    start = comma + 1;
+  }
+}
+
+[[noreturn]] void fail_at(const std::string& source, std::size_t line, const std::string& what) {
+  throw Error(ErrorCode::parse_error, source + ":" + std::to_string(line) + ": " + what);
+}
+
+std::string unquote(std::string_view s) {
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+  return std::string(trim(s));
+}
+
+}  // namespace
+
+std::size_t CsvTable::column(std::string_view name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  return columns;
+}
+
+std::string CsvTable::where(std::size_t row) const { return source + ":" + std::to_string(lines[row]); }
+
+CsvTable parse_csv(std::string_view text, const std::string& source, std::size_t max_columns) {
+  CsvTable table;
+  table.source = source;
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::vector<std::string_view> fields;
+  std::size_t line_no = 0;
+  bool first = true;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    line = trim(line);
+    if (line.empty()) continue;
+    if (!split_fields(line, fields, max_columns))
+      fail_at(source, line_no, "more than " + std::to_string(max_columns) + " columns");
+    if (first) {
+      first = false;
+      bool any_number = false;
+      double v;
+      for (auto f : fields)
+        if (parse_double(f, v) != Parsed::not_a_number) any_number = true;
+      if (!any_number) {
+        for (auto f : fields) {
+          std::string name = unquote(f);
+          if (name.empty()) fail_at(source, line_no, "empty column name in the header");
+          for (const auto& seen : table.header)
+            if (seen == name) fail_at(source, line_no, "column " + quote_value(name) + " appears twice in the header");
+          table.header.push_back(std::move(name));
+        }
+        table.columns = fields.size();
+        table.header_line = line_no;
+        continue;
+      }
+      table.columns = fields.size();
+    }
+    if (fields.size() != table.columns)
+      fail_at(source, line_no, "row has " + std::to_string(fields.size()) + " fields, expected " + std::to_string(table.columns) +
+           " like the " + (table.header.empty() ? "first row" : "header"));
+    for (std::size_t c = 0; c < fields.size(); ++c) {
+      double v = 0.0;
+      const std::string col = table.header.empty() ? "column " + std::to_string(c + 1) : table.header[c];
+      switch (parse_double(fields[c], v)) {
+        case Parsed::number: break;
+        case Parsed::not_a_number:
+          fail_at(source, line_no, fields[c].empty() ? col + " is empty" : col + " is not a number: " + quote_value(fields[c]));
+        case Parsed::out_of_range: fail_at(source, line_no, col + " is out of the range of a double: " + quote_value(fields[c]));
+        case Parsed::not_finite: fail_at(source, line_no, col + " is " + (std::isnan(v) ? "NaN" : "infinite") + "; values must be finite");
+      }
+      table.values.push_back(v);
+    }
+    table.lines.push_back(line_no);
+  }
+  return table;
+}
+
+}  // namespace splinepace::io

@@ -1,0 +1,115 @@
+#include "splinepace/io/points.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "splinepace/error.hpp"
+#include "splinepace/io/csv.hpp"
+#include "splinepace/io/text.hpp"
+
+namespace splinepace::io {
+namespace {
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw Error(ErrorCode::parse_error, where + ": " + what);
+}
+
+/// 1-based line of a byte offset.
+std::size_t line_of(std::string_view text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+std::string PointData::where(std::size_t i) const {
+  if (lines.empty()) return source;
+  const std::size_t line = lines[std::min(i, lines.size() - 1)];
+  return line == 0 ? source : source + ":" + std::to_string(line);
+}
+
+PointData parse_points_csv(std::string_view text, const std::string& source) {
+  const CsvTable table = parse_csv(text, source, 8);
+  PointData out;
+  out.source = source;
+  std::vector<std::size_t> cols;
+  if (table.rows() == 0) fail(source, "no data points (the input is empty)");
+  if (!table.header.empty()) {
+    for (const auto& name : table.header)
+      if (name != "x" && name != "y" && name != "z")
+        fail(source + ":" + std::to_string(table.header_line),
+             "unknown column " + quote_value(name) + "; expected x, y and optionally z");
+    const std::size_t x = table.column("x"), y = table.column("y"), z = table.column("z");
+    if (x == table.columns || y == table.columns)
+      fail(source + ":" + std::to_string(table.header_line), "the header must name columns x and y (and optionally z)");
+    cols = {x, y};
+    if (z != table.columns) cols.push_back(z);
+  } else {
+    if (table.columns != 2 && table.columns != 3)
+      fail(table.where(0),
+           "expected 2 or 3 columns (x,y or x,y,z), got " + std::to_string(table.columns));
+    for (std::size_t c = 0; c < table.columns; ++c) cols.push_back(c);
+  }
+  out.dimension = static_cast<int>(cols.size());
+  out.lines = table.lines;
+  out.coords.reserve(table.rows() * cols.size());
+  for (std::size_t r = 0; r < table.rows(); ++r)
+    for (std::size_t c : cols) out.coords.push_back(table.at(r, c));
+  return out;
+}
+
+PointData parse_points_json(std::string_view text, const std::string& source) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string what = e.what();
+    // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: ...".
+    if (const auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
+    fail(source + ":" + std::to_string(line_of(text, e.byte == 0 ? 0 : e.byte - 1)), "invalid JSON: " + what);
+  } catch (const nlohmann::json::exception& e) {
+    fail(source, std::string("invalid JSON: ") + e.what());
+  }
+  if (!doc.is_object() || !doc.contains("points"))
+    fail(source, "expected a JSON object with \"points\": [[x, y], ...]");
+  const auto& pts = doc["points"];
+  if (!pts.is_array()) fail(source, "\"points\" must be an array of [x, y] or [x, y, z] arrays");
+  if (pts.empty()) fail(source, "no data points (\"points\" is empty)");
+  PointData out;
+  out.source = source;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto& p = pts[i];
+    const std::string name = "points[" + std::to_string(i) + "]";
+    if (!p.is_array() || (p.size() != 2 && p.size() != 3))
+      fail(source, name + " must be an array of 2 or 3 numbers");
+    if (out.dimension == 0) out.dimension = static_cast<int>(p.size());
+    if (static_cast<int>(p.size()) != out.dimension)
+      fail(source, name + " has " + std::to_string(p.size()) + " coordinates, points[0] has " +
+                       std::to_string(out.dimension));
+    for (std::size_t c = 0; c < p.size(); ++c) {
+      if (!p[c].is_number())
+        fail(source, name + "[" + std::to_string(c) + "] is " + (p[c].is_null() ? "null" : p[c].type_name()) +
+                         ", expected a number");
+      const double v = p[c].get<double>();
+      if (!std::isfinite(v)) fail(source, name + "[" + std::to_string(c) + "] is not a finite number");
+      out.coords.push_back(v);
+    }
+    out.lines.push_back(0);
+  }
+  return out;
+}
+
+PointData read_points(const std::string& path) {
+  const std::string text = read_text(path);
+  const std::string name = display_name(path);
+  const auto first = text.find_first_not_of(" \t\r\n");
+  const bool json = ends_with(path, ".json") || (first != std::string::npos && text[first] == '{');
+  return json ? parse_points_json(text, name) : parse_points_csv(text, name);
+}
+
+}  // namespace splinepace::io

@@ -1,0 +1,196 @@
+// Exact arc length: adaptive Gauss–Legendre panels and the safeguarded Newton inverse.
+#include "splinepace/arc_length.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <string>
+
+#include "poly_roots.hpp"
+#include "splinepace/error.hpp"
+
+namespace splinepace {
+namespace {
+
+/// Nodes and weights of the n-point Gauss–Legendre rule, computed once by Newton's method
+/// on the Legendre polynomial in long double (so the doubles are correctly rounded or
+/// within an ulp).
+GaussLegendre8 make_gauss_legendre8() {
+  constexpr int n = 8;
+  GaussLegendre8 rule{};
+  const long double pi = 3.141592653589793238462643383279502884L;
+  for (int i = 0; i < n; ++i) {
+    long double x = std::cos(pi * (static_cast<long double>(i) + 0.75L) / (n + 0.5L));
+    long double dp = 0;
+    for (int it = 0; it < 100; ++it) {
+      long double p0 = 1, p1 = x;
+      for (int k = 2; k <= n; ++k) {
+        const long double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (x * p1 - p0) / (x * x - 1);
+      const long double dx = p1 / dp;
+      x -= dx;
+      if (std::fabs(dx) < 1e-30L) break;
+    }
+    // Recompute the derivative at the converged node for the weight.
+    long double p0 = 1, p1 = x;
+    for (int k = 2; k <= n; ++k) {
+      const long double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
+      p0 = p1;
+      p1 = p2;
+    }
+    dp = n * (x * p1 - p0) / (x * x - 1);
+    rule.node[static_cast<std::size_t>(n - 1 - i)] = static_cast<double>(x);
+    rule.weight[static_cast<std::size_t>(n - 1 - i)] = static_cast<double>(2 / ((1 - x * x) * dp * dp));
+  }
+  return rule;
+}
+
+const GaussLegendre8 kRule = make_gauss_legendre8();
+
+/// Speed minima inside the segment: roots of d|P'|^2/dt = 2 P'.P'' in (0, h). With
+/// P' = u + v t + w t^2 (u = a1, v = 2 a2, w = 3 a3) and P'' = v + 2 w t:
+///   P'.P'' = u.v + (2 u.w + v.v) t + 3 v.w t^2 + 2 w.w t^3.
+template <int D>
+std::vector<double> speed_critical_points(const Segment<D>& seg) {
+  const Vec<D> u = seg.a[1], v = seg.a[2] * 2.0, w = seg.a[3] * 3.0;
+  const std::array<double, 4> c{dot(u, v), 2.0 * dot(u, w) + dot(v, v), 3.0 * dot(v, w), 2.0 * dot(w, w)};
+  return detail::roots_in(c, 0.0, seg.h);
+}
+
+template <int D>
+struct PanelBuilder {
+  const Segment<D>& seg;
+  double tol;  // absolute tolerance for the whole segment
+  std::vector<double>& starts;
+  std::vector<double>& lengths;
+
+  void adapt(double a, double b, int depth) {
+    const double whole = gauss_arc_length(seg, a, b);
+    const double mid = 0.5 * (a + b);
+    const double halves = gauss_arc_length(seg, a, mid) + gauss_arc_length(seg, mid, b);
+    const double err = std::fabs(whole - halves);
+    const bool resolved = err <= tol * (b - a) / seg.h || err <= 4 * DBL_EPSILON * halves;
+    if (resolved || depth >= 60 || !(mid > a && mid < b)) {
+      starts.push_back(a);
+      lengths.push_back(halves);
+      return;
+    }
+    adapt(a, mid, depth + 1);
+    adapt(mid, b, depth + 1);
+  }
+};
+
+}  // namespace
+
+const GaussLegendre8& gauss_legendre8() { return kRule; }
+
+template <int D>
+double gauss_arc_length(const Segment<D>& seg, double t0, double t1) {
+  const double half = 0.5 * (t1 - t0), mid = 0.5 * (t0 + t1);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < 8; ++i) sum += kRule.weight[i] * norm(seg.first_derivative(mid + half * kRule.node[i]));
+  return sum * half;
+}
+
+template <int D>
+ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline) : spline_(&spline) {
+  const auto segs = spline.segments();
+  knot_length_.assign(segs.size() + 1, 0.0);
+  segment_panel_.assign(segs.size() + 1, 0);
+  panel_seg_.reserve(segs.size());
+  panel_t_.reserve(segs.size());
+  panel_s_.reserve(segs.size());
+  // Neumaier-compensated running sum of the panel lengths.
+  double sum = 0.0, comp = 0.0;
+  std::vector<double> starts, lengths;
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const Segment<D>& seg = segs[i];
+    std::vector<double> cuts{0.0};
+    for (double r : speed_critical_points(seg)) cuts.push_back(r);
+    cuts.push_back(seg.h);
+    double rough = 0.0;
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) rough += gauss_arc_length(seg, cuts[k], cuts[k + 1]);
+    starts.clear();
+    lengths.clear();
+    PanelBuilder<D> builder{seg, 1e-15 * rough, starts, lengths};
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) builder.adapt(cuts[k], cuts[k + 1], 0);
+    segment_panel_[i] = panel_t_.size();
+    knot_length_[i] = sum + comp;
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      panel_seg_.push_back(i);
+      panel_t_.push_back(starts[k]);
+      panel_s_.push_back(sum + comp);
+      const double x = lengths[k];
+      const double t = sum + x;
+      comp += std::fabs(sum) >= std::fabs(x) ? (sum - t) + x : (x - t) + sum;
+      sum = t;
+    }
+    if (!std::isfinite(sum))
+      throw Error(ErrorCode::degenerate_geometry,
+                  "the arc length of segment " + std::to_string(i + 1) + " is not finite; rescale the data");
+  }
+  knot_length_[segs.size()] = sum + comp;
+  segment_panel_[segs.size()] = panel_t_.size();
+}
+
+template <int D>
+std::size_t ArcLengthTable<D>::panel_of_length(double s) const {
+  auto it = std::upper_bound(panel_s_.begin(), panel_s_.end(), s);
+  return it == panel_s_.begin() ? 0 : static_cast<std::size_t>(it - panel_s_.begin()) - 1;
+}
+
+template <int D>
+std::size_t ArcLengthTable<D>::panel_of_param(std::size_t segment, double t) const {
+  const auto first = panel_t_.begin() + static_cast<std::ptrdiff_t>(segment_panel_[segment]);
+  const auto last = panel_t_.begin() + static_cast<std::ptrdiff_t>(segment_panel_[segment + 1]);
+  auto it = std::upper_bound(first, last, t);
+  return it == first ? segment_panel_[segment] : static_cast<std::size_t>(it - panel_t_.begin()) - 1;
+}
+
+template <int D>
+double ArcLengthTable<D>::length_at(SegmentParam at) const {
+  const Segment<D>& seg = spline_->segments()[at.segment];
+  if (at.t >= seg.h) return knot_length_[at.segment + 1];
+  if (at.t <= 0.0) return knot_length_[at.segment];
+  const std::size_t p = panel_of_param(at.segment, at.t);
+  return panel_s_[p] + gauss_arc_length(seg, panel_t_[p], at.t);
+}
+
+template <int D>
+SegmentParam ArcLengthTable<D>::param_at(double s) const {
+  if (!(s >= 0.0 && s <= total_length()))
+    throw Error(ErrorCode::invalid_argument,
+                "arc length " + std::to_string(s) + " outside [0, " + std::to_string(total_length()) + "]");
+  const std::size_t p = panel_of_length(s);
+  const std::size_t i = panel_seg_[p];
+  const Segment<D>& seg = spline_->segments()[i];
+  double lo = panel_t_[p], hi = panel_end(p);
+  const double s_lo = panel_s_[p], s_hi = panel_end_length(p);
+  if (s >= s_hi) return {i, hi};
+  if (s <= s_lo) return {i, lo};
+  const double a = lo;
+  double t = lo + (hi - lo) * ((s - s_lo) / (s_hi - s_lo));
+  for (int it = 0; it < 100; ++it) {
+    const double f = s_lo + gauss_arc_length(seg, a, t) - s;
+    if (f == 0.0) break;
+    if (f > 0) hi = t;
+    else lo = t;
+    const double speed = norm(seg.first_derivative(t));
+    double next = speed > 0 ? t - f / speed : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const double step = std::fabs(next - t);
+    t = next;
+    if (step <= 2 * DBL_EPSILON * std::max(std::fabs(t), seg.h) || !(hi > lo)) break;
+  }
+  return {i, t};
+}
+
+template class ArcLengthTable<2>;
+template class ArcLengthTable<3>;
+template double gauss_arc_length<2>(const Segment<2>&, double, double);
+template double gauss_arc_length<3>(const Segment<3>&, double, double);
+
+}  // namespace splinepace

@@ -1,0 +1,254 @@
+// Fitting of CubicSpline<D> by the moment (second-derivative) formulation; see the header.
+#include "splinepace/cubic_spline.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <string>
+
+#include "splinepace/error.hpp"
+#include "tridiagonal.hpp"
+
+namespace splinepace {
+namespace {
+
+template <int D>
+double knot_interval(const Vec<D>& from, const Vec<D>& to, Parameterization p) {
+  const double chord = norm(to - from);
+  switch (p) {
+    case Parameterization::chord: return chord;
+    case Parameterization::centripetal: return std::sqrt(chord);
+    case Parameterization::uniform: return 1.0;
+  }
+  return chord;
+}
+
+std::string point_name(std::size_t i) { return "points[" + std::to_string(i) + "]"; }
+
+template <int D>
+void check_finite(std::span<const Vec<D>> points) {
+  static constexpr char axis[] = {'x', 'y', 'z'};
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t c = 0; c < D; ++c)
+      if (!std::isfinite(points[i][c]))
+        throw Error(ErrorCode::non_finite_input,
+                    point_name(i) + "." + axis[c] + " is " + (std::isnan(points[i][c]) ? "NaN" : "infinite"), i);
+}
+
+/// Moments M_i (second derivatives at the knots) for the open end conditions.
+/// The interior rows are the C2 conditions
+///   h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = 6 (d_i - d_{i-1}),  d_i = chord_i / h_i.
+template <int D>
+std::vector<Vec<D>> open_moments(const std::vector<Vec<D>>& p, const std::vector<double>& h,
+                                 const FitOptions<D>& opt) {
+  const std::size_t n = p.size();
+  const std::size_t m = n - 1;  // segments
+  std::vector<Vec<D>> slope(m);
+  for (std::size_t i = 0; i < m; ++i) slope[i] = (p[i + 1] - p[i]) / h[i];
+  std::vector<Vec<D>> moments(n, Vec<D>{});
+  if (n == 2) {
+    if (opt.end == EndCondition::clamped) {
+      // Hermite cubic: the two end rows alone.
+      std::vector<double> sub{h[0]}, diag{2 * h[0], 2 * h[0]}, super{h[0]};
+      std::vector<Vec<D>> rhs{(slope[0] - *opt.start_tangent) * 6.0, (*opt.end_tangent - slope[0]) * 6.0};
+      detail::solve_tridiagonal(sub, diag, super, rhs);
+      return rhs;
+    }
+    return moments;  // natural and not-a-knot: the straight line
+  }
+  if (opt.end == EndCondition::not_a_knot && n == 3) {
+    // Parabola through three points: M_0 = M_1 = M_2, from the single interior row.
+    const Vec<D> mom = (slope[1] - slope[0]) * (6.0 / (3.0 * (h[0] + h[1])));
+    return {mom, mom, mom};
+  }
+  const bool clamped = opt.end == EndCondition::clamped;
+  // Clamped solves for all n moments; natural and not-a-knot for the n-2 interior ones.
+  const std::size_t first = clamped ? 0 : 1;
+  const std::size_t size = clamped ? n : n - 2;
+  std::vector<double> sub(size - 1), diag(size), super(size - 1);
+  std::vector<Vec<D>> rhs(size);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const std::size_t r = i - first;
+    diag[r] = 2.0 * (h[i - 1] + h[i]);
+    if (r > 0) sub[r - 1] = h[i - 1];
+    if (r + 1 < size) super[r] = h[i];
+    rhs[r] = (slope[i] - slope[i - 1]) * 6.0;
+  }
+  if (clamped) {
+    // 2 h_0 M_0 + h_0 M_1 = 6 (d_0 - P'_1);  h M_{n-2} + 2 h M_{n-1} = 6 (P'_n - d_{n-2}).
+    diag[0] = 2.0 * h[0];
+    super[0] = h[0];
+    rhs[0] = (slope[0] - *opt.start_tangent) * 6.0;
+    diag[n - 1] = 2.0 * h[m - 1];
+    sub[n - 2] = h[m - 1];
+    rhs[n - 1] = (*opt.end_tangent - slope[m - 1]) * 6.0;
+  } else if (opt.end == EndCondition::not_a_knot) {
+    // Third derivative continuous at knot 1: (M_1 - M_0)/h_0 = (M_2 - M_1)/h_1, so
+    // M_0 = ((h_0 + h_1) M_1 - h_0 M_2)/h_1; substituted into row 1 (multiplied by h_1):
+    //   (h_0 + h_1)(h_0 + 2 h_1) M_1 + (h_1^2 - h_0^2) M_2 = h_1 rhs_1, and mirrored at the end.
+    const double a = h[0], b = h[1];
+    diag[0] = (a + b) * (a + 2 * b);
+    super[0] = b * b - a * a;
+    rhs[0] = rhs[0] * b;
+    const double c = h[m - 2], e = h[m - 1];
+    diag[size - 1] = (c + e) * (2 * c + e);
+    sub[size - 2] = c * c - e * e;
+    rhs[size - 1] = rhs[size - 1] * c;
+  }
+  detail::solve_tridiagonal(sub, diag, super, rhs);
+  if (clamped) return rhs;
+  for (std::size_t r = 0; r < size; ++r) moments[r + 1] = rhs[r];
+  if (opt.end == EndCondition::not_a_knot) {
+    moments[0] = (moments[1] * (h[0] + h[1]) - moments[2] * h[0]) / h[1];
+    moments[n - 1] = (moments[n - 2] * (h[m - 2] + h[m - 1]) - moments[n - 3] * h[m - 1]) / h[m - 2];
+  }
+  return moments;
+}
+
+/// Moments of a closed curve: p holds the m distinct points and the seam p[m] = p[0].
+template <int D>
+std::vector<Vec<D>> periodic_moments(const std::vector<Vec<D>>& p, const std::vector<double>& h) {
+  const std::size_t m = h.size();
+  std::vector<double> sub(m - 1), diag(m), super(m - 1);
+  std::vector<Vec<D>> rhs(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t prev = (i + m - 1) % m;
+    const Vec<D> s_prev = (p[i] - p[prev == m - 1 ? m - 1 : prev]) / h[prev];
+    const Vec<D> s_here = (p[i + 1] - p[i]) / h[i];
+    diag[i] = 2.0 * (h[prev] + h[i]);
+    if (i > 0) sub[i - 1] = h[prev];
+    if (i + 1 < m) super[i] = h[i];
+    rhs[i] = (s_here - s_prev) * 6.0;
+  }
+  // Row 0 reaches M_{m-1} through h_{m-1}; row m-1 reaches M_0 through h_{m-1}.
+  detail::solve_cyclic_tridiagonal(sub, diag, super, h[m - 1], rhs);
+  rhs.push_back(rhs[0]);
+  return rhs;
+}
+
+}  // namespace
+
+template <int D>
+CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<D>& opt) {
+  const bool periodic = opt.end == EndCondition::periodic;
+  const bool clamped = opt.end == EndCondition::clamped;
+  if (clamped && (!opt.start_tangent || !opt.end_tangent))
+    throw Error(ErrorCode::invalid_argument, "clamped ends need both a start and an end tangent");
+  if (!clamped && (opt.start_tangent || opt.end_tangent))
+    throw Error(ErrorCode::invalid_argument, "end tangents are only used with clamped ends");
+  if (periodic && opt.extra != ExtraPoint::none)
+    throw Error(ErrorCode::invalid_argument, "an additional point makes no sense on a closed (periodic) curve");
+  if (clamped && !(all_finite(*opt.start_tangent) && all_finite(*opt.end_tangent)))
+    throw Error(ErrorCode::non_finite_input, "end tangents must be finite");
+  check_finite(input);
+
+  const std::size_t needed = opt.extra == ExtraPoint::last ? 3 : 2;
+  if (input.size() < needed)
+    throw Error(ErrorCode::too_few_points,
+                "need at least " + std::to_string(needed) + " points" +
+                    (opt.extra == ExtraPoint::last ? " (2 and the additional one)" : "") + ", got " +
+                    std::to_string(input.size()));
+
+  CubicSpline<D> s;
+  s.options_ = opt;
+  std::vector<Vec<D>> p(input.begin(), input.end());
+  double scale = 0.0;
+  for (const auto& q : p) scale = std::max(scale, max_abs(q));
+  const double coincident = coincidence_ulps * DBL_EPSILON * scale;
+  if (opt.extra == ExtraPoint::reflect) p.push_back(p.back() * 2.0 - p[p.size() - 2]);
+  if (periodic) {
+    if (norm(p.back() - p.front()) <= coincident) p.back() = p.front();  // the seam is given
+    else p.push_back(p.front());                                          // close the curve
+    if (p.size() < 4)
+      throw Error(ErrorCode::too_few_points,
+                  "a closed (periodic) curve needs at least 3 distinct points, got " + std::to_string(p.size() - 1));
+  }
+  for (const auto& q : p) scale = std::max(scale, max_abs(q));
+
+  const std::size_t m = p.size() - 1;
+  std::vector<double> h(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const double d = norm(p[i + 1] - p[i]);
+    if (!(d > coincident)) {
+      const std::size_t j = (periodic && i + 1 == m) ? 0 : i + 1;
+      throw Error(ErrorCode::coincident_points,
+                  point_name(i) + " and " + point_name(j) + " coincide" +
+                      (d > 0 ? " to within rounding" : "") + "; consecutive points must differ",
+                  j);
+    }
+    h[i] = knot_interval(p[i], p[i + 1], opt.parameterization);
+    if (!std::isfinite(h[i]) || !std::isfinite(d))
+      throw Error(ErrorCode::non_finite_input, "the distance from " + point_name(i) + " to " +
+                                                   point_name(i + 1) + " overflows a double", i);
+  }
+
+  const std::vector<Vec<D>> mom = periodic ? periodic_moments(p, h) : open_moments(p, h, opt);
+
+  s.segments_.resize(m);
+  s.knots_.resize(m + 1);
+  s.knots_[0] = 0.0;
+  for (std::size_t i = 0; i < m; ++i) {
+    // [HN] eq. (1) coefficients from the moments:
+    //   a0 = P_i, a1 = (P_{i+1} - P_i)/h - h (2 M_i + M_{i+1})/6, a2 = M_i/2, a3 = (M_{i+1} - M_i)/(6h)
+    Segment<D>& seg = s.segments_[i];
+    seg.h = h[i];
+    seg.a[0] = p[i];
+    seg.a[1] = (p[i + 1] - p[i]) / h[i] - (mom[i] * 2.0 + mom[i + 1]) * (h[i] / 6.0);
+    seg.a[2] = mom[i] * 0.5;
+    seg.a[3] = (mom[i + 1] - mom[i]) / (6.0 * h[i]);
+    for (const auto& c : seg.a)
+      if (!all_finite(c))
+        throw Error(ErrorCode::computation_failed,
+                    "the spline coefficients of segment " + std::to_string(i + 1) +
+                        " overflow; rescale the data");
+    s.knots_[i + 1] = s.knots_[i] + h[i];
+  }
+  s.points_ = std::move(p);
+  s.path_segments_ = opt.extra == ExtraPoint::none ? m : m - 1;
+  s.closed_ = periodic;
+  s.scale_ = scale;
+  return s;
+}
+
+template <int D>
+SegmentParam CubicSpline<D>::locate(double tau) const {
+  if (!(tau >= 0.0 && tau <= knots_.back()))
+    throw Error(ErrorCode::invalid_argument,
+                "tau = " + std::to_string(tau) + " outside [0, " + std::to_string(knots_.back()) + "]");
+  // The first knot strictly greater than tau closes tau's segment.
+  auto it = std::upper_bound(knots_.begin(), knots_.end(), tau);
+  std::size_t seg = static_cast<std::size_t>(it - knots_.begin());
+  seg = seg == 0 ? 0 : seg - 1;
+  if (seg >= segments_.size()) seg = segments_.size() - 1;
+  return {seg, std::min(tau - knots_[seg], segments_[seg].h)};
+}
+
+template <int D>
+Vec<D> CubicSpline<D>::derivative(std::size_t segment, double t, int order) const {
+  const Segment<D>& seg = segments_[segment];
+  switch (order) {
+    case 1: return seg.first_derivative(t);
+    case 2: return seg.second_derivative(t);
+    case 3: return seg.third_derivative();
+    default: throw Error(ErrorCode::invalid_argument, "derivative order " + std::to_string(order) + " not in 1..3");
+  }
+}
+
+template <int D>
+Vec<D> CubicSpline<D>::position(double tau) const {
+  const SegmentParam at = locate(tau);
+  return position(at.segment, at.t);
+}
+
+template <int D>
+Vec<D> CubicSpline<D>::derivative(double tau, int order) const {
+  const SegmentParam at = locate(tau);
+  return derivative(at.segment, at.t, order);
+}
+
+template class CubicSpline<2>;
+template class CubicSpline<3>;
+template CubicSpline<2> fit_cubic_spline<2>(std::span<const Vec<2>>, const FitOptions<2>&);
+template CubicSpline<3> fit_cubic_spline<3>(std::span<const Vec<3>>, const FitOptions<3>&);
+
+}  // namespace splinepace

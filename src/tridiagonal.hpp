@@ -1,0 +1,81 @@
+// Tridiagonal solves with vector right-hand sides (one column per coordinate).
+// Internal to the library.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "splinepace/error.hpp"
+
+namespace splinepace::detail {
+
+/// Solves a tridiagonal system in place by Gaussian elimination with partial pivoting
+/// (the LAPACK gtsv scheme: a row swap brings in a second superdiagonal), so it is stable
+/// for the not-a-knot rows, which are not diagonally dominant. O(n).
+///   sub[i]  = A(i+1, i),  diag[i] = A(i, i),  super[i] = A(i, i+1)
+/// On return rhs holds the solution. RHS is any type with + - and scaling by double.
+template <class RHS>
+void solve_tridiagonal(std::vector<double> sub, std::vector<double> diag, std::vector<double> super,
+                       std::vector<RHS>& rhs) {
+  const std::size_t n = diag.size();
+  if (n == 0) return;
+  std::vector<double> super2(n, 0.0);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (std::fabs(diag[i]) >= std::fabs(sub[i])) {
+      if (diag[i] == 0.0) break;  // singular; reported below
+      const double f = sub[i] / diag[i];
+      diag[i + 1] -= f * super[i];
+      if (i + 2 < n) super[i + 1] -= f * super2[i];
+      rhs[i + 1] = rhs[i + 1] - rhs[i] * f;
+    } else {
+      // Swap rows i and i+1, then eliminate.
+      const double f = diag[i] / sub[i];
+      const double d_next = diag[i + 1];
+      const double s_next = i + 2 < n ? super[i + 1] : 0.0;
+      diag[i] = sub[i];
+      diag[i + 1] = super[i] - f * d_next;
+      super[i] = d_next;
+      if (i + 2 < n) {
+        super[i + 1] = super2[i] - f * s_next;
+        super2[i] = s_next;
+      }
+      RHS row_i = rhs[i + 1];
+      rhs[i + 1] = rhs[i] - rhs[i + 1] * f;
+      rhs[i] = row_i;
+    }
+  }
+  for (std::size_t k = n; k-- > 0;) {
+    if (!(std::fabs(diag[k]) > 0.0) || !std::isfinite(diag[k]))
+      throw Error(ErrorCode::computation_failed, "the spline system is singular");
+    RHS v = rhs[k];
+    if (k + 1 < n) v = v - rhs[k + 1] * super[k];
+    if (k + 2 < n) v = v - rhs[k + 2] * super2[k];
+    rhs[k] = v * (1.0 / diag[k]);
+  }
+}
+
+/// Solves a cyclic tridiagonal system (corner entries A(0, n-1) = A(n-1, 0) = corner) by
+/// the Sherman–Morrison formula on two ordinary tridiagonal solves. Needs n >= 3.
+template <class RHS>
+void solve_cyclic_tridiagonal(const std::vector<double>& sub, std::vector<double> diag,
+                              const std::vector<double>& super, double corner, std::vector<RHS>& rhs) {
+  const std::size_t n = diag.size();
+  // A = T + u v^T with u = (g, 0, .., 0, corner), v = (1, 0, .., 0, corner / g).
+  const double g = -diag[0];
+  diag[0] -= g;
+  diag[n - 1] -= corner * corner / g;
+  std::vector<double> u(n, 0.0);
+  u[0] = g;
+  u[n - 1] = corner;
+  solve_tridiagonal(sub, diag, super, rhs);
+  solve_tridiagonal(sub, diag, super, u);
+  const double vz = u[0] + corner / g * u[n - 1];
+  RHS vy = rhs[0] + rhs[n - 1] * (corner / g);
+  const double denom = 1.0 + vz;
+  if (!(std::fabs(denom) > 0.0))
+    throw Error(ErrorCode::computation_failed, "the closed-curve spline system is singular");
+  for (std::size_t i = 0; i < n; ++i) rhs[i] = rhs[i] - vy * (u[i] / denom);
+}
+
+}  // namespace splinepace::detail

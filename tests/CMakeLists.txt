@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(splinepace_tests
+  arc_length_test.cpp
+  cubic_spline_test.cpp
+  io_test.cpp
+  placement_test.cpp
+  rules_test.cpp)
+target_link_libraries(splinepace_tests PRIVATE splinepace splinepace_io GTest::gtest GTest::gmock GTest::gtest_main
+                                               splinepace_warnings)
+target_compile_definitions(splinepace_tests PRIVATE SPLINEPACE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+gtest_discover_tests(splinepace_tests DISCOVERY_TIMEOUT 60)
+
+if(SPLINEPACE_BUILD_CLI)
+  add_executable(splinepace_cli_tests cli_test.cpp)
+  target_link_libraries(splinepace_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gmock
+                                                     GTest::gtest_main splinepace_warnings)
+  target_compile_definitions(splinepace_cli_tests PRIVATE
+    SPLINEPACE_CLI="$<TARGET_FILE:splinepace_cli>"
+    SPLINEPACE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  add_dependencies(splinepace_cli_tests splinepace_cli)
+  gtest_discover_tests(splinepace_cli_tests DISCOVERY_TIMEOUT 60)
+endif()

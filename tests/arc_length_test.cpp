@@ -1,0 +1,141 @@
+#include "splinepace/arc_length.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "splinepace/error.hpp"
+#include "test_support.hpp"
+
+using namespace splinepace;
+
+namespace {
+
+// The table promises 1e-14 L; the reference (adaptive Simpson in long double) is good to
+// ~1e-17. 2e-14 leaves a factor 2 for the rounding of the reference's own sums.
+constexpr double kLengthRel = 2e-14;
+
+template <int D>
+reference::Spline reference_of(const CubicSpline<D>& s) {
+  // The reference evaluates the library's own coefficients: this isolates the quadrature.
+  reference::Spline r;
+  r.dim = D;
+  r.coef.resize(D);
+  for (const auto& seg : s.segments()) {
+    r.h.push_back(seg.h);
+    for (std::size_t c = 0; c < D; ++c) r.coef[c].push_back({seg.a[0][c], seg.a[1][c], seg.a[2][c], seg.a[3][c]});
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(ArcLength, GaussLegendreRuleIsExactForDegree15) {
+  const auto& g = gauss_legendre8();
+  double wsum = 0, m14 = 0, m15 = 0;
+  for (std::size_t i = 0; i < 8; ++i) {
+    wsum += g.weight[i];
+    m14 += g.weight[i] * std::pow(g.node[i], 14);
+    m15 += g.weight[i] * std::pow(g.node[i], 15);
+  }
+  EXPECT_NEAR(wsum, 2.0, 1e-15);
+  EXPECT_NEAR(m14, 2.0 / 15.0, 1e-15);
+  EXPECT_NEAR(m15, 0.0, 1e-15);
+}
+
+TEST(ArcLength, StraightSegmentIsItsChord) {
+  const std::vector<Vec2> pts{{{0, 0}}, {{3, 4}}};
+  const auto s = fit_cubic_spline<2>(pts, {});
+  const ArcLengthTable<2> t(s);
+  EXPECT_DOUBLE_EQ(t.path_length(), 5.0);
+}
+
+TEST(ArcLength, SegmentLengthsMatchHighOrderReference) {
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    for (auto param : {Parameterization::chord, Parameterization::centripetal, Parameterization::uniform}) {
+      FitOptions<3> o;
+      o.parameterization = param;
+      const auto s = fit_cubic_spline<3>(test::to_vecs<3>(reference::random_walk(15, 3, seed)), o);
+      const ArcLengthTable<3> table(s);
+      const auto ref = reference_of(s);
+      long double total = 0;
+      for (std::size_t i = 0; i < s.segments().size(); ++i) {
+        const auto want = reference::arc_length(ref, i, 0, ref.h[i], 1e-19L * ref.h[i]);
+        total += want;
+        EXPECT_NEAR(table.segment_length(i), static_cast<double>(want), kLengthRel * static_cast<double>(want))
+            << "seed " << seed << " segment " << i;
+      }
+      EXPECT_NEAR(table.path_length(), static_cast<double>(total), 1e-14 * static_cast<double>(total));
+    }
+  }
+}
+
+TEST(ArcLength, CuspInsideASegmentIsIntegratedAccurately) {
+  // x = t^2 - 1, y = t^3 - t on [0, 2] shifted so the cusp-free loop... use a true cusp:
+  // P(t) = ((t-1)^2, (t-1)^3): P'(1) = 0. Length = integral |t-1| sqrt(4 + 9 (t-1)^2) dt.
+  Segment<2> seg;
+  seg.h = 2.0;
+  // (t-1)^2 = t^2 - 2t + 1; (t-1)^3 = t^3 - 3t^2 + 3t - 1.
+  seg.a = {Vec2{{1, -1}}, Vec2{{-2, 3}}, Vec2{{1, -3}}, Vec2{{0, 1}}};
+  // Closed form on each side: (1/27) ((4 + 9u^2)^{3/2} - 8) for u in [0, 1].
+  const double half = (std::pow(13.0, 1.5) - 8.0) / 27.0;
+  // Build a spline object around that segment through the public fit: fit the 2 end
+  // points clamped with the cusp's end tangents reproduces exactly this cubic.
+  FitOptions<2> o;
+  o.parameterization = Parameterization::uniform;
+  o.end = EndCondition::clamped;
+  o.start_tangent = seg.first_derivative(0) * 2.0;  // uniform knots: t_uniform = t / 2
+  o.end_tangent = seg.first_derivative(2) * 2.0;
+  const std::vector<Vec2> pts{seg.position(0), seg.position(2)};
+  const auto s = fit_cubic_spline<2>(pts, o);
+  const ArcLengthTable<2> table(s);
+  EXPECT_NEAR(table.path_length(), 2 * half, 1e-14 * 2 * half);
+  EXPECT_GE(table.panel_count(), 2u);  // cut at the cusp
+}
+
+TEST(ArcLength, InverseRoundTrips) {
+  const auto s = fit_cubic_spline<2>(test::to_vecs<2>(reference::random_walk(30, 2, 11)), {});
+  const ArcLengthTable<2> table(s);
+  for (int k = 0; k <= 200; ++k) {
+    const double tau = s.path_end() * k / 200.0;
+    const double len = table.length_at(tau);
+    const SegmentParam back = table.param_at(len);
+    const double tau_back = s.knots()[back.segment] + back.t;
+    // d tau / ds = 1/|P'| ~ 1 for chord length; allow a few ulps of tau.
+    EXPECT_NEAR(tau_back, tau, 8e-15 * s.path_end()) << k;
+  }
+  EXPECT_THROW(table.param_at(-1.0), Error);
+  EXPECT_THROW(table.param_at(table.total_length() * 1.01), Error);
+  EXPECT_THROW(table.param_at(NAN), Error);
+}
+
+TEST(ArcLength, CircleLengthConvergesAtFourthOrder) {
+  // Periodic chord-length spline through N points on a circle of radius R: error O(N^-4).
+  const double R = 3.0, pi = std::acos(-1.0);
+  double prev_err = 0;
+  for (int n : {8, 16, 32, 64}) {
+    std::vector<Vec2> pts;
+    for (int i = 0; i < n; ++i) pts.push_back({{R * std::cos(2 * pi * i / n), R * std::sin(2 * pi * i / n)}});
+    FitOptions<2> o;
+    o.end = EndCondition::periodic;
+    const auto s = fit_cubic_spline<2>(pts, o);
+    const ArcLengthTable<2> table(s);
+    const double err = std::fabs(table.path_length() - 2 * pi * R);
+    if (prev_err > 0) {
+      const double order = std::log2(prev_err / err);
+      EXPECT_GT(order, 3.7) << "n = " << n;
+      EXPECT_LT(order, 4.3) << "n = " << n;
+    }
+    prev_err = err;
+  }
+}
+
+TEST(ArcLength, FigureEightLengthMatchesPaperNotes) {
+  FitOptions<2> o;
+  o.extra = ExtraPoint::last;
+  const auto s = fit_cubic_spline<2>(test::figure8(), o);
+  const ArcLengthTable<2> table(s);
+  // paper-notes.md §3: exact length P1..P19 = 609.4715 (4 decimals).
+  EXPECT_NEAR(table.path_length(), 609.4715, 5e-5);
+  EXPECT_GT(table.total_length(), table.path_length());  // the run-out segment
+}

@@ -1,0 +1,236 @@
+// CLI tests through the real binary: exit codes, messages, outputs.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("splinepace_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write(const std::string& name, const std::string& content) const {
+    std::ofstream(path(name), std::ios::binary) << content;
+    return path(name);
+  }
+  static std::string slurp(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  Result run(const std::vector<std::string>& args, const std::string& stdin_text = "") const {
+    std::string cmd = shell_quote(SPLINEPACE_CLI);
+    for (const auto& a : args) cmd += " " + shell_quote(a);
+    const std::string in = write(".stdin", stdin_text), out = path(".stdout"), err = path(".stderr");
+    cmd += " <" + shell_quote(in) + " >" + shell_quote(out) + " 2>" + shell_quote(err);
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : 128, slurp(out), slurp(err)};
+  }
+  static std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+    std::vector<std::vector<std::string>> rows;
+    std::stringstream ss(text);
+    std::string line;
+    while (std::getline(ss, line)) {
+      std::vector<std::string> f;
+      std::stringstream ls(line);
+      std::string cell;
+      while (std::getline(ls, cell, ',')) f.push_back(cell);
+      rows.push_back(f);
+    }
+    return rows;
+  }
+  static std::string figure8() { return SPLINEPACE_EXAMPLES_DIR "/figure8.csv"; }
+
+  std::filesystem::path dir_;
+};
+
+void expect_one_line_error(const Result& r, int status, const std::string& fragment) {
+  EXPECT_EQ(r.status, status) << r.err;
+  EXPECT_THAT(r.err, StartsWith("splinepace: error: "));
+  EXPECT_THAT(r.err, HasSubstr(fragment));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+}  // namespace
+
+TEST_F(Cli, VersionAndHelp) {
+  const Result v = run({"--version"});
+  EXPECT_EQ(v.status, 0);
+  EXPECT_THAT(v.out, HasSubstr("splinepace 0.1.0"));
+  const Result h = run({"sample", "--help"});
+  EXPECT_EQ(h.status, 0);
+  EXPECT_THAT(h.out, HasSubstr("--count"));
+  EXPECT_THAT(h.out, HasSubstr("--end-tangent"));
+}
+
+TEST_F(Cli, SampleFigureEightConstantSpeed) {
+  const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--rule", "uniform", "--count", "41",
+                     "--method", "exact", "--out", path("u.csv")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(slurp(path("u.csv")));
+  ASSERT_EQ(rows.size(), 42u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"k", "segment", "t", "tau", "x", "y", "s", "L"}));
+  EXPECT_EQ(rows[1][4], "0");
+  EXPECT_EQ(rows[1][5], "0");
+  EXPECT_EQ(rows[41][0], "41");
+  EXPECT_EQ(rows[41][1], "18");
+  EXPECT_EQ(rows[41][4], "0");  // exactly P19 = (0, 0)
+  EXPECT_EQ(rows[41][5], "0");
+  const double L = std::stod(rows[41][7]);
+  EXPECT_NEAR(L, 609.4715, 5e-5);
+  for (std::size_t k = 1; k <= 41; ++k) {
+    EXPECT_NEAR(std::stod(rows[k][7]), L * static_cast<double>(k - 1) / 40.0, 1e-12 * L);
+    EXPECT_NEAR(std::stod(rows[k][6]), std::stod(rows[k][7]), 1e-12 * L);
+  }
+}
+
+TEST_F(Cli, SampleJsonHasSummary) {
+  const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--count", "5", "--out", path("u.json")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(path("u.json")));
+  ASSERT_EQ(j["samples"].size(), 5u);
+  EXPECT_EQ(j["samples"][4]["k"], 5);
+  EXPECT_EQ(j["summary"]["method"], "exact");
+  EXPECT_NEAR(j["summary"]["length"].get<double>(), 609.4715, 5e-5);
+}
+
+TEST_F(Cli, SampleToStdoutFromStdinIn3D) {
+  const Result r = run({"sample", "--in", "-", "--count", "3"}, "x,y,z\n0,0,0\n1,1,1\n2,0,2\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(r.out);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].size(), 9u);
+  EXPECT_EQ(rows[3][4], "2");
+  EXPECT_EQ(rows[3][6], "2");
+}
+
+TEST_F(Cli, MeasurePrintsLengths) {
+  const Result r = run({"measure", "--in", figure8(), "--extra", "last"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["length"].get<double>(), 609.4715, 5e-5);
+  EXPECT_NEAR(j["polyline_length"].get<double>(), 609.3852, 5e-5);
+  EXPECT_NEAR(j["tau_end"].get<double>(), 602.0001, 5e-5);
+  ASSERT_EQ(j["segments"].size(), 19u);
+  EXPECT_EQ(j["segments"][18]["runout"], true);
+  double sum = 0;
+  for (std::size_t i = 0; i < 18; ++i) sum += j["segments"][i]["length"].get<double>();
+  EXPECT_NEAR(sum, j["length"].get<double>(), 1e-12 * sum);
+  const Result m = run({"measure", "--in", figure8(), "--extra", "last", "--m1", "99"});
+  EXPECT_GT(nlohmann::json::parse(m.out)["polyline_length"].get<double>(), j["polyline_length"].get<double>());
+}
+
+TEST_F(Cli, ClampedTangentsParseNegativeValuesWithOrWithoutEquals) {
+  const std::string in = write("p.csv", "0,0\n1,1\n2,0\n");
+  const Result a = run({"measure", "--in", in, "--end", "clamped", "--start-tangent", "-1,0", "--end-tangent", "-1,-0.5"});
+  EXPECT_EQ(a.status, 0) << a.err;
+  const Result b = run({"measure", "--in", in, "--end", "clamped", "--start-tangent=-1,0", "--end-tangent=-1,-0.5"});
+  EXPECT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(a.out, b.out);
+  const Result c = run({"measure", "--in", in, "--end", "clamped", "--start-tangent", "1,0,0", "--end-tangent", "1,0"});
+  expect_one_line_error(c, 2, "expected 2 comma-separated numbers");
+  expect_one_line_error(run({"measure", "--in", in, "--end", "clamped"}), 2, "needs --start-tangent");
+  expect_one_line_error(run({"measure", "--in", in, "--start-tangent", "1,0"}), 2, "need --end clamped");
+}
+
+TEST_F(Cli, EveryEndConditionAndParameterizationRuns) {
+  const std::string in = write("p.csv", "0,0\n1,2\n3,3\n4,1\n6,0\n");
+  for (std::string end : {"natural", "periodic", "not-a-knot"})
+    for (std::string param : {"chord", "centripetal", "uniform"}) {
+      const Result r = run({"sample", "--in", in, "--end", end, "--param", param, "--count", "11"});
+      EXPECT_EQ(r.status, 0) << end << " " << param << ": " << r.err;
+      const auto rows = csv_rows(r.out);
+      ASSERT_EQ(rows.size(), 12u);
+      if (end == "periodic") {
+        EXPECT_EQ(rows[11][4], "0");  // back at P_1
+      }
+    }
+}
+
+TEST_F(Cli, BadInputGetsOneLineErrorWithFileAndLine) {
+  expect_one_line_error(run({"sample", "--in", write("a.csv", "0,0\n1,1\n1,1\n"), "--count", "5"}), 1,
+                        "a.csv:3: points[1] and points[2] coincide");
+  expect_one_line_error(run({"sample", "--in", write("b.csv", "0,0\n1,x\n"), "--count", "5"}), 1,
+                        "b.csv:2: column 2 is not a number: 'x'");
+  expect_one_line_error(run({"sample", "--in", write("c.csv", ""), "--count", "5"}), 1, "c.csv: no data points");
+  expect_one_line_error(run({"sample", "--in", write("d.csv", "# x\n1,2\n"), "--count", "5"}), 1,
+                        "need at least 2 points, got 1");
+  expect_one_line_error(run({"sample", "--in", write("e.csv", "0,0\n1,nan\n"), "--count", "5"}), 1, "e.csv:2: ");
+  expect_one_line_error(run({"sample", "--in", write("f.csv", "0,0\n1,1,1\n"), "--count", "5"}), 1,
+                        "f.csv:2: row has 3 fields, expected 2");
+  expect_one_line_error(run({"sample", "--in", write("g.csv", "1,2,3,4\n5,6,7,8\n"), "--count", "5"}), 1,
+                        "expected 2 or 3 columns");
+  expect_one_line_error(run({"sample", "--in", path("missing.csv"), "--count", "5"}), 1, "no such file");
+  expect_one_line_error(run({"sample", "--in", dir_.string(), "--count", "5"}), 1, "is a directory");
+  expect_one_line_error(run({"sample", "--in", write("h.json", "{\"points\": [[0, 0], [1, null]]}"), "--count", "5"}),
+                        1, "points[1][1] is null");
+}
+
+TEST_F(Cli, BadUsageExitsTwo) {
+  const std::string in = write("p.csv", "0,0\n1,1\n");
+  for (std::string count : {"0", "1", "-1", "1e30", "abc", "2.5"}) {
+    const Result r = run({"sample", "--in", in, "--count", count});
+    EXPECT_EQ(r.status, 2) << count << ": " << r.err;
+    EXPECT_THAT(r.err, StartsWith("splinepace: error: ")) << count;
+  }
+  EXPECT_EQ(run({"sample", "--in", in}).status, 2);
+  EXPECT_EQ(run({"sample", "--in", in, "--count", "5", "--rule", "bogus"}).status, 2);
+  EXPECT_EQ(run({"bogus"}).status, 2);
+  EXPECT_EQ(run({}).status, 2);
+}
+
+TEST_F(Cli, OutputIsWrittenCompletelyOrNotAtAll) {
+  const std::string in = write("p.csv", "0,0\n1,1\n1,1\n");
+  const Result r = run({"sample", "--in", in, "--count", "5", "--out", path("o.csv")});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_FALSE(std::filesystem::exists(path("o.csv")));
+  const std::string good = write("q.csv", "0,0\n1,1\n");
+  const Result same = run({"sample", "--in", good, "--count", "5", "--out", good});
+  EXPECT_EQ(same.status, 2);
+  EXPECT_EQ(slurp(good), "0,0\n1,1\n");
+  const Result unwritable = run({"sample", "--in", good, "--count", "5", "--out", path("no/such/dir/o.csv")});
+  expect_one_line_error(unwritable, 1, "cannot create the output file");
+  for (const auto& e : std::filesystem::directory_iterator(dir_))
+    EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr(".tmp."))) << "temporary file left behind";
+}
+
+TEST_F(Cli, SummaryOnlyPrintsJson) {
+  const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--count", "1000", "--summary-only"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["count"], 1000);
+  EXPECT_TRUE(j.contains("timings_ms"));
+}

@@ -1,0 +1,167 @@
+#include "splinepace/placement.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "splinepace/measures.hpp"
+#include "splinepace/rules.hpp"
+#include "test_support.hpp"
+
+using namespace splinepace;
+
+namespace {
+
+// Done-when criterion of the core issue: positions within 1e-9 of the coordinate scale of
+// an independent spline, s within 1e-9 L of independent quadrature. We aim (and test) for
+// 1e-12: positions carry the fit's rounding (~1e-13 of the scale, see cubic_spline_test)
+// and s the quadrature's (1e-14 L).
+constexpr double kPosRel = 1e-12;
+constexpr double kLenRel = 1e-12;
+
+template <int D>
+void check_random_curve(unsigned seed, Parameterization p, EndCondition e, std::size_t count) {
+  const auto raw = reference::random_walk(10 + seed % 7, D, seed, 2.0);
+  FitOptions<D> o;
+  o.parameterization = p;
+  o.end = e;
+  std::vector<double> st, et;
+  if (e == EndCondition::clamped) {
+    Vec<D> a, b;
+    for (std::size_t c = 0; c < D; ++c) a[c] = 1.0 - static_cast<double>(c), b[c] = 0.5 * static_cast<double>(c) + 0.2;
+    o.start_tangent = a;
+    o.end_tangent = b;
+    for (std::size_t c = 0; c < D; ++c) st.push_back(a[c]), et.push_back(b[c]);
+  }
+  const auto s = fit_cubic_spline<D>(test::to_vecs<D>(raw), o);
+  const ArcLengthTable<D> table(s);
+  const double L = table.path_length();
+  const auto targets = map_to_targets(uniform_positions(count), L);
+  const auto samples = place_exact(table, targets);
+  const auto ref = reference::fit(raw, static_cast<reference::Param>(p), static_cast<reference::Ends>(e), st, et);
+  const double ref_L = static_cast<double>(reference::arc_length_to(ref, static_cast<long double>(s.path_end())));
+  ASSERT_NEAR(L, ref_L, kLenRel * ref_L);
+  double prev_s = -1;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const Sample<D>& x = samples[k];
+    for (std::size_t c = 0; c < D; ++c) ASSERT_TRUE(std::isfinite(x.point[c]));
+    // Position against the independent spline at the same tau.
+    const auto [seg, t] = ref.locate(static_cast<long double>(x.tau));
+    for (int c = 0; c < D; ++c)
+      ASSERT_NEAR(x.point[static_cast<std::size_t>(c)], static_cast<double>(ref.value(c, seg, t)), kPosRel * s.scale())
+          << "sample " << k + 1;
+    // Arc length to the sample by independent quadrature against the target.
+    const double ref_s = static_cast<double>(reference::arc_length_to(ref, static_cast<long double>(x.tau)));
+    ASSERT_NEAR(ref_s, targets[k], kLenRel * L) << "seed " << seed << " sample " << k + 1;
+    ASSERT_NEAR(x.s, ref_s, kLenRel * L);
+    ASSERT_GT(x.s, prev_s);  // monotone arc length
+    prev_s = x.s;
+  }
+  // First sample is P_1, last is P_n exactly (P_1 for a closed curve).
+  EXPECT_EQ(samples.front().point, s.points()[0]);
+  EXPECT_EQ(samples.back().point, s.path_end_point());
+  EXPECT_EQ(samples.back().s, L);
+}
+
+}  // namespace
+
+TEST(PlaceExact, RandomCurves2DMatchIndependentReference) {
+  unsigned seed = 100;
+  for (auto p : {Parameterization::chord, Parameterization::centripetal, Parameterization::uniform})
+    for (auto e : {EndCondition::natural, EndCondition::clamped, EndCondition::periodic, EndCondition::not_a_knot})
+      check_random_curve<2>(seed++, p, e, 57);
+}
+
+TEST(PlaceExact, RandomCurves3DMatchIndependentReference) {
+  unsigned seed = 200;
+  for (auto p : {Parameterization::chord, Parameterization::centripetal, Parameterization::uniform})
+    for (auto e : {EndCondition::natural, EndCondition::clamped, EndCondition::periodic, EndCondition::not_a_knot})
+      check_random_curve<3>(seed++, p, e, 23);
+}
+
+TEST(PlaceExact, TwoSamplesAreTheEnds) {
+  check_random_curve<2>(7, Parameterization::chord, EndCondition::natural, 2);
+}
+
+TEST(PlaceExact, DenseSamplingHasEqualSpacing) {
+  const auto s = fit_cubic_spline<2>(test::to_vecs<2>(reference::random_walk(50, 2, 9)), {});
+  const ArcLengthTable<2> table(s);
+  const std::size_t M = 20001;
+  ExactPlacer<2> placer(table);
+  const double L = table.path_length(), step = L / (M - 1);
+  double max_err = 0;
+  for (std::size_t k = 1; k <= M; ++k) {
+    const Sample<2> x = placer.place(uniform_target(k, M, L));
+    // Recompute s at the sample independently of the march: the table's own s(tau).
+    max_err = std::max(max_err, std::fabs(table.length_at(SegmentParam{x.segment, x.t}) - x.target));
+  }
+  EXPECT_LT(max_err / step, 1e-9);
+}
+
+TEST(PlaceExact, TargetsInAnyOrder) {
+  const auto s = fit_cubic_spline<2>(test::to_vecs<2>(reference::random_walk(20, 2, 10)), {});
+  const ArcLengthTable<2> table(s);
+  ExactPlacer<2> placer(table);
+  const double L = table.path_length();
+  for (double f : {0.9, 0.1, 0.5, 0.49, 0.95, 0.0, 1.0, 0.3}) {
+    const Sample<2> x = placer.place(f * L);
+    EXPECT_NEAR(table.length_at(SegmentParam{x.segment, x.t}), f * L, 1e-13 * L) << f;
+  }
+  EXPECT_THROW(placer.place(-1.0), Error);
+  EXPECT_THROW(placer.place(L * 1.5), Error);
+  EXPECT_THROW(placer.place(NAN), Error);
+}
+
+TEST(PlaceExact, FigureEightMiddleSampleIsNearTheCrossing) {
+  FitOptions<2> o;
+  o.extra = ExtraPoint::last;
+  const auto s = fit_cubic_spline<2>(test::figure8(), o);
+  const ArcLengthTable<2> table(s);
+  const auto samples = place_exact(table, map_to_targets(uniform_positions(41), table.path_length()));
+  // paper-notes.md §4: the exact L/2 is 4.5e-4 from the crossing P10 = (0, 0).
+  EXPECT_NEAR(norm(samples[20].point), 4.5e-4, 0.5e-4);
+  EXPECT_EQ(samples.back().point, (Vec2{{0, 0}}));
+}
+
+TEST(Measures, FigureEightPolylineLength) {
+  FitOptions<2> o;
+  o.extra = ExtraPoint::last;
+  const auto s = fit_cubic_spline<2>(test::figure8(), o);
+  // paper-notes.md §3: polyline with m1 = 9 is 609.3852.
+  EXPECT_NEAR(method1_length(s, 9), 609.3852, 5e-5);
+  const auto poly = method1_polyline(s, 9);
+  EXPECT_EQ(poly.size(), 18u * 10u + 1u);
+  // The polyline is inscribed: shorter than the curve, converging to it as m1 grows.
+  const double exact = ArcLengthTable<2>(s).path_length();
+  EXPECT_LT(method1_length(s, 9), exact);
+  EXPECT_LT(exact - method1_length(s, 99), (exact - method1_length(s, 9)) / 50);
+}
+
+TEST(Measures, CurvatureOfACircleIsOneOverR) {
+  // The spline's second derivative is second-order accurate: on a circle the curvature
+  // error at mid-segment is about kappa^3 h^2 / 24 (h the chord). Allow twice that, and
+  // check the order by doubling the points.
+  const double R = 2.0, pi = std::acos(-1.0), kappa = 1 / R;
+  double prev = 0;
+  for (int n : {64, 128}) {
+    std::vector<Vec2> pts;
+    for (int i = 0; i < n; ++i) pts.push_back({{R * std::cos(2 * pi * i / n), R * std::sin(2 * pi * i / n)}});
+    FitOptions<2> o;
+    o.end = EndCondition::periodic;
+    const auto s = fit_cubic_spline<2>(pts, o);
+    const double h = s.segments()[0].h, tol = kappa * kappa * kappa * h * h / 12;
+    double worst = 0;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); i += 7) {
+      const SegmentParam mid{i, s.segments()[i].h / 2};
+      EXPECT_NEAR(curvature(s, mid), kappa, tol);
+      EXPECT_NEAR(signed_curvature(s, mid), kappa, tol);
+      // Chord length makes |P'| ~ 1 (to O(h^2)), so eq. (5)'s K approximates |kappa| there.
+      EXPECT_NEAR(practical_curvature(s, mid), kappa, 4 * tol);
+      worst = std::max(worst, std::fabs(curvature(s, mid) - kappa));
+    }
+    if (prev > 0) {
+      EXPECT_NEAR(prev / worst, 4.0, 0.5);  // second order
+    }
+    prev = worst;
+  }
+}

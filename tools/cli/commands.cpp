@@ -1,0 +1,240 @@
+#include "commands.hpp"
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include "splinepace/io/points.hpp"
+#include "splinepace/io/samples.hpp"
+#include "splinepace/io/text.hpp"
+#include "splinepace/splinepace.hpp"
+
+namespace splinepace::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+[[noreturn]] void usage_error(const std::string& what) { throw Error(ErrorCode::invalid_argument, what); }
+
+const std::map<std::string, Parameterization> kParams{
+    {"chord", Parameterization::chord}, {"centripetal", Parameterization::centripetal},
+    {"uniform", Parameterization::uniform}};
+const std::map<std::string, EndCondition> kEnds{{"natural", EndCondition::natural},
+                                               {"clamped", EndCondition::clamped},
+                                               {"periodic", EndCondition::periodic},
+                                               {"not-a-knot", EndCondition::not_a_knot}};
+const std::map<std::string, ExtraPoint> kExtras{
+    {"none", ExtraPoint::none}, {"last", ExtraPoint::last}, {"reflect", ExtraPoint::reflect}};
+
+template <class Map>
+std::vector<std::string> keys(const Map& m) {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : m) out.push_back(k);
+  return out;
+}
+
+void add_spline_options(CLI::App& cmd, SplineArgs& a) {
+  cmd.add_option("--in", a.in, "input points: CSV (x,y[,z]) or JSON {\"points\": [...]}; - for stdin")->required();
+  cmd.add_option("--param", a.param, "parameterization: chord (default, the paper's), centripetal, uniform")
+      ->check(CLI::IsMember(keys(kParams)));
+  cmd.add_option("--end", a.end, "end condition: natural (default), clamped, periodic, not-a-knot")
+      ->check(CLI::IsMember(keys(kEnds)));
+  cmd.add_option("--extra", a.extra,
+                 "the paper's additional point: none (default), last (the last input row), reflect (2 P_n - P_n-1)")
+      ->check(CLI::IsMember(keys(kExtras)));
+  cmd.add_option("--start-tangent", a.start_tangent, "clamped start tangent dP/dtau as X,Y[,Z]");
+  cmd.add_option("--end-tangent", a.end_tangent, "clamped end tangent dP/dtau as X,Y[,Z]");
+}
+
+template <int D>
+Vec<D> parse_vector(const std::string& text, const char* option) {
+  Vec<D> v;
+  std::size_t n = 0, start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string_view field(text.data() + start, (comma == std::string::npos ? text.size() : comma) - start);
+    double x = 0;
+    const auto r = std::from_chars(field.data(), field.data() + field.size(), x);
+    if (field.empty() || r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(x))
+      usage_error(std::string(option) + " " + io::quote_value(text) + ": " + io::quote_value(field) + " is not a finite number");
+    if (n == D)
+      usage_error(std::string(option) + " " + io::quote_value(text) + ": expected " + std::to_string(D) +
+                  " comma-separated numbers for " + std::to_string(D) + "D data");
+    v[n++] = x;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (n != D)
+    usage_error(std::string(option) + " " + io::quote_value(text) + ": expected " + std::to_string(D) +
+                " comma-separated numbers for " + std::to_string(D) + "D data");
+  return v;
+}
+
+template <int D>
+FitOptions<D> fit_options(const SplineArgs& a) {
+  FitOptions<D> opt;
+  opt.parameterization = kParams.at(a.param);
+  opt.end = kEnds.at(a.end);
+  opt.extra = kExtras.at(a.extra);
+  if (!a.start_tangent.empty()) opt.start_tangent = parse_vector<D>(a.start_tangent, "--start-tangent");
+  if (!a.end_tangent.empty()) opt.end_tangent = parse_vector<D>(a.end_tangent, "--end-tangent");
+  if (opt.end == EndCondition::clamped && (!opt.start_tangent || !opt.end_tangent))
+    usage_error("--end clamped needs --start-tangent X,Y[,Z] and --end-tangent X,Y[,Z]");
+  if (opt.end != EndCondition::clamped && (opt.start_tangent || opt.end_tangent))
+    usage_error("--start-tangent and --end-tangent need --end clamped");
+  return opt;
+}
+
+/// Adds the file and line of the offending point to a library error.
+[[noreturn]] void rethrow_located(const Error& e, const io::PointData& data) {
+  if (e.code() == ErrorCode::invalid_argument) throw e;
+  throw Error(e.code(), (e.item() ? data.where(*e.item()) : data.source) + ": " + e.what(), e.item());
+}
+
+template <int D>
+CubicSpline<D> fit_from(const io::PointData& data, const SplineArgs& a) {
+  const FitOptions<D> opt = fit_options<D>(a);
+  const std::vector<Vec<D>> pts = data.points<D>();
+  try {
+    return fit_cubic_spline<D>(pts, opt);
+  } catch (const Error& e) {
+    rethrow_located(e, data);
+  }
+}
+
+std::size_t parse_count(const std::string& text) {
+  if (text.empty()) usage_error("--count is required");
+  double v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v) || v != std::floor(v))
+    usage_error("--count " + io::quote_value(text) + " is not a whole number");
+  if (v < 2) usage_error("--count " + text + ": need at least 2 samples (the first and the last)");
+  if (v > static_cast<double>(max_sample_count))
+    usage_error("--count " + text + " is absurdly large (at most 10^9)");
+  return static_cast<std::size_t>(v);
+}
+
+template <int D>
+nlohmann::json spline_summary(const io::PointData& data, const SplineArgs& a, const CubicSpline<D>& spline) {
+  return {{"input", data.source},       {"dimension", D},
+          {"points", data.size()},       {"segments", spline.path_segment_count()},
+          {"closed", spline.closed()},   {"param", a.param},
+          {"end", a.end},                {"extra", a.extra},
+          {"tau_end", spline.path_end()}};
+}
+
+template <int D>
+int run_sample(const io::PointData& data, const SplineArgs& sa, const SampleArgs& a, Clock::time_point t_start) {
+  const std::size_t count = parse_count(a.count);
+  if (!a.summary_only && io::same_file(sa.in, a.out))
+    usage_error("--out " + a.out + " is the input file; refusing to overwrite it");
+  const double t_read = ms_since(t_start);
+  auto t0 = Clock::now();
+  const CubicSpline<D> spline = fit_from<D>(data, sa);
+  const double t_fit = ms_since(t0);
+  t0 = Clock::now();
+  const ArcLengthTable<D> table(spline);
+  const double t_table = ms_since(t0);
+  const double length = table.path_length();
+
+  t0 = Clock::now();
+  ExactPlacer<D> placer(table);
+  double max_abs_error = 0.0;
+  auto place = [&](std::size_t k) {
+    const Sample<D> s = placer.place(uniform_target(k, count, length));
+    max_abs_error = std::max(max_abs_error, std::fabs(s.s - s.target));
+    return s;
+  };
+  auto summary = [&](double t_place) {
+    nlohmann::json j = spline_summary(data, sa, spline);
+    j["rule"] = a.rule;
+    j["method"] = a.method;
+    j["count"] = count;
+    j["length"] = length;
+    j["max_abs_s_error"] = max_abs_error;
+    j["max_rel_step_error"] = max_abs_error / (length / static_cast<double>(count - 1));
+    j["timings_ms"] = {{"read", t_read}, {"fit", t_fit}, {"arc_length_table", t_table}, {"place", t_place}};
+    return j;
+  };
+  if (a.summary_only) {
+    for (std::size_t k = 1; k <= count; ++k) place(k);
+    std::cout << summary(ms_since(t0)).dump(2) << "\n";
+    return 0;
+  }
+  const io::OutputFormat format = a.format.empty() ? io::format_for_path(a.out)
+                                  : a.format == "json" ? io::OutputFormat::json
+                                                       : io::OutputFormat::csv;
+  io::OutputFile out(a.out);
+  io::SampleWriter<D> writer(out, format);
+  for (std::size_t k = 1; k <= count; ++k) writer.write(k, place(k));
+  writer.finish(summary(ms_since(t0)));
+  out.commit();
+  return 0;
+}
+
+template <int D>
+int run_measure(const io::PointData& data, const SplineArgs& sa, const MeasureArgs& a) {
+  if (io::same_file(sa.in, a.out)) usage_error("--out " + a.out + " is the input file; refusing to overwrite it");
+  const CubicSpline<D> spline = fit_from<D>(data, sa);
+  const ArcLengthTable<D> table(spline);
+  nlohmann::json j = spline_summary(data, sa, spline);
+  j["length"] = table.path_length();
+  j["m1"] = a.m1;
+  j["polyline_length"] = method1_length(spline, a.m1);
+  nlohmann::json segs = nlohmann::json::array();
+  for (std::size_t i = 0; i < spline.segments().size(); ++i) {
+    nlohmann::json s{{"segment", i + 1}, {"t_length", spline.segments()[i].h}, {"length", table.segment_length(i)}};
+    if (i >= spline.path_segment_count()) s["runout"] = true;
+    segs.push_back(std::move(s));
+  }
+  j["segments"] = std::move(segs);
+  io::OutputFile out(a.out);
+  out.write(j.dump(2) + "\n");
+  out.commit();
+  return 0;
+}
+
+}  // namespace
+
+Commands::Commands(CLI::App& app) {
+  sample_ = app.add_subcommand("sample", "place samples on the spline by a rule");
+  add_spline_options(*sample_, spline_);
+  sample_->add_option("--rule", sample_args_.rule, "relative-position rule: uniform (constant speed)")
+      ->check(CLI::IsMember({"uniform"}));
+  sample_->add_option("--count", sample_args_.count, "number of samples M, first and last included (2..10^9)")
+      ->required();
+  sample_->add_option("--method", sample_args_.method, "realization: exact (to rounding)")
+      ->check(CLI::IsMember({"exact"}));
+  sample_->add_option("--out", sample_args_.out, "output FILE.csv, FILE.json or - for stdout (default)");
+  sample_->add_option("--format", sample_args_.format, "csv or json (default: from the --out extension, else csv)")
+      ->check(CLI::IsMember({"csv", "json"}));
+  sample_->add_flag("--summary-only", sample_args_.summary_only, "do all the work, print only the JSON summary");
+
+  measure_ = app.add_subcommand("measure", "print the spline's exact and polyline lengths as JSON");
+  add_spline_options(*measure_, spline_);
+  measure_->add_option("--m1", measure_args_.m1, "sample method 1 density: points per segment (default 9)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+  measure_->add_option("--out", measure_args_.out, "output JSON file or - for stdout (default)");
+}
+
+int Commands::run() {
+  const auto t_start = Clock::now();
+  const io::PointData data = io::read_points(spline_.in);
+  const bool three = data.dimension == 3;
+  if (sample_->parsed())
+    return three ? run_sample<3>(data, spline_, sample_args_, t_start)
+                 : run_sample<2>(data, spline_, sample_args_, t_start);
+  if (measure_->parsed())
+    return three ? run_measure<3>(data, spline_, measure_args_) : run_measure<2>(data, spline_, measure_args_);
+  return 2;
+}
+
+}  // namespace splinepace::cli

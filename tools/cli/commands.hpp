@@ -1,0 +1,49 @@
+// The subcommands of `splinepace`: their options (registered on a CLI11 app) and their runs.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstddef>
+#include <string>
+
+namespace splinepace::cli {
+
+/// Options that choose and fit the spline, shared by every subcommand that reads data.
+struct SplineArgs {
+  std::string in;
+  std::string param = "chord";
+  std::string end = "natural";
+  std::string extra = "none";
+  std::string start_tangent;
+  std::string end_tangent;
+};
+
+struct SampleArgs {
+  std::string out = "-";
+  std::string format;
+  std::string rule = "uniform";
+  std::string count;
+  std::string method = "exact";
+  bool summary_only = false;
+};
+
+struct MeasureArgs {
+  std::string out = "-";
+  std::size_t m1 = 9;
+};
+
+class Commands {
+ public:
+  explicit Commands(CLI::App& app);
+  /// Runs the subcommand that was parsed; returns the exit status.
+  /// @throws splinepace::Error for bad input (the caller prints it).
+  int run();
+
+ private:
+  CLI::App* sample_ = nullptr;
+  CLI::App* measure_ = nullptr;
+  SplineArgs spline_;
+  SampleArgs sample_args_;
+  MeasureArgs measure_args_;
+};
+
+}  // namespace splinepace::cli
