@@ -6,6 +6,7 @@ option(SPLINEPACE_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(SPLINEPACE_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(SPLINEPACE_BUILD_CLI "Build the splinepace command" ${PROJECT_IS_TOP_LEVEL})
 option(SPLINEPACE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(SPLINEPACE_NATIVE "Optimize for this machine's processor (-march=native)" OFF)
 set(SPLINEPACE_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 include(GNUInstallDirs)
@@ -19,6 +20,10 @@ add_library(splinepace_warnings INTERFACE)
 target_compile_options(splinepace_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow)
 if(SPLINEPACE_WARNINGS_AS_ERRORS)
   target_compile_options(splinepace_warnings INTERFACE -Werror)
+endif()
+
+if(SPLINEPACE_NATIVE)
+  add_compile_options(-march=native)
 endif()
 
 add_library(splinepace_sanitizers INTERFACE)
@@ -40,6 +45,8 @@ target_include_directories(splinepace PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(splinepace PUBLIC cxx_std_20)
+# sqrt without errno lets the quadrature loops vectorize; nothing here reads errno.
+target_compile_options(splinepace PRIVATE -fno-math-errno)
 target_link_libraries(splinepace PRIVATE $<BUILD_INTERFACE:splinepace_warnings>
                                  PUBLIC $<BUILD_INTERFACE:splinepace_sanitizers>)
 

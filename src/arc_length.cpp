@@ -12,44 +12,6 @@
 namespace splinepace {
 namespace {
 
-/// Nodes and weights of the n-point Gauss–Legendre rule, computed once by Newton's method
-/// on the Legendre polynomial in long double (so the doubles are correctly rounded or
-/// within an ulp).
-GaussLegendre8 make_gauss_legendre8() {
-  constexpr int n = 8;
-  GaussLegendre8 rule{};
-  const long double pi = 3.141592653589793238462643383279502884L;
-  for (int i = 0; i < n; ++i) {
-    long double x = std::cos(pi * (static_cast<long double>(i) + 0.75L) / (n + 0.5L));
-    long double dp = 0;
-    for (int it = 0; it < 100; ++it) {
-      long double p0 = 1, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const long double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (x * p1 - p0) / (x * x - 1);
-      const long double dx = p1 / dp;
-      x -= dx;
-      if (std::fabs(dx) < 1e-30L) break;
-    }
-    // Recompute the derivative at the converged node for the weight.
-    long double p0 = 1, p1 = x;
-    for (int k = 2; k <= n; ++k) {
-      const long double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-      p0 = p1;
-      p1 = p2;
-    }
-    dp = n * (x * p1 - p0) / (x * x - 1);
-    rule.node[static_cast<std::size_t>(n - 1 - i)] = static_cast<double>(x);
-    rule.weight[static_cast<std::size_t>(n - 1 - i)] = static_cast<double>(2 / ((1 - x * x) * dp * dp));
-  }
-  return rule;
-}
-
-const GaussLegendre8 kRule = make_gauss_legendre8();
-
 /// Speed minima inside the segment: roots of d|P'|^2/dt = 2 P'.P'' in (0, h). With
 /// P' = u + v t + w t^2 (u = a1, v = 2 a2, w = 3 a3) and P'' = v + 2 w t:
 ///   P'.P'' = u.v + (2 u.w + v.v) t + 3 v.w t^2 + 2 w.w t^3.
@@ -85,16 +47,6 @@ struct PanelBuilder {
 
 }  // namespace
 
-const GaussLegendre8& gauss_legendre8() { return kRule; }
-
-template <int D>
-double gauss_arc_length(const Segment<D>& seg, double t0, double t1) {
-  const double half = 0.5 * (t1 - t0), mid = 0.5 * (t0 + t1);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < 8; ++i) sum += kRule.weight[i] * norm(seg.first_derivative(mid + half * kRule.node[i]));
-  return sum * half;
-}
-
 template <int D>
 ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline) : spline_(&spline) {
   const auto segs = spline.segments();
@@ -108,14 +60,19 @@ ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline) : spline_(&splin
   std::vector<double> starts, lengths;
   for (std::size_t i = 0; i < segs.size(); ++i) {
     const Segment<D>& seg = segs[i];
+    // Cut at the speed minima that come near zero (below 1/8 of the larger end speed):
+    // there sqrt(|P'|^2) has nearby complex singularities (a kink at a true cusp). Other
+    // critical points leave the integrand analytic nearby and need no cut.
     std::vector<double> cuts{0.0};
-    for (double r : speed_critical_points(seg)) cuts.push_back(r);
+    const double end_speed = std::max(fast_norm(seg.first_derivative(0.0)), fast_norm(seg.first_derivative(seg.h)));
+    for (double r : speed_critical_points(seg))
+      if (fast_norm(seg.first_derivative(r)) < 0.125 * end_speed) cuts.push_back(r);
     cuts.push_back(seg.h);
     double rough = 0.0;
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) rough += gauss_arc_length(seg, cuts[k], cuts[k + 1]);
     starts.clear();
     lengths.clear();
-    PanelBuilder<D> builder{seg, 1e-15 * rough, starts, lengths};
+    PanelBuilder<D> builder{seg, 1e-14 * rough, starts, lengths};
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) builder.adapt(cuts[k], cuts[k + 1], 0);
     segment_panel_[i] = panel_t_.size();
     knot_length_[i] = sum + comp;
@@ -178,7 +135,7 @@ SegmentParam ArcLengthTable<D>::param_at(double s) const {
     if (f == 0.0) break;
     if (f > 0) hi = t;
     else lo = t;
-    const double speed = norm(seg.first_derivative(t));
+    const double speed = fast_norm(seg.first_derivative(t));
     double next = speed > 0 ? t - f / speed : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const double step = std::fabs(next - t);
@@ -190,7 +147,5 @@ SegmentParam ArcLengthTable<D>::param_at(double s) const {
 
 template class ArcLengthTable<2>;
 template class ArcLengthTable<3>;
-template double gauss_arc_length<2>(const Segment<2>&, double, double);
-template double gauss_arc_length<3>(const Segment<3>&, double, double);
 
 }  // namespace splinepace

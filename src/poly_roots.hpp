@@ -18,24 +18,27 @@ double horner(const std::array<double, N>& c, double t) {
   return v;
 }
 
-/// Root of a monotone p on [lo, hi] where p(lo), p(hi) differ in sign, by bisection to
-/// adjacent doubles.
+/// Root of a monotone p on [lo, hi] where p(lo), p(hi) differ in sign: Newton steps kept
+/// inside the shrinking bracket, bisection when a step would leave it.
 template <std::size_t N>
 double bisect_root(const std::array<double, N>& c, double lo, double hi) {
-  double plo = horner(c, lo);
+  std::array<double, (N > 1 ? N - 1 : 1)> d{};
+  for (std::size_t k = 1; k < N; ++k) d[k - 1] = c[k] * static_cast<double>(k);
+  const bool rising = horner(c, lo) < 0;
+  double x = 0.5 * (lo + hi);
   for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    if (mid <= lo || mid >= hi) break;
-    const double pm = horner(c, mid);
-    if (pm == 0.0) return mid;
-    if ((pm < 0) == (plo < 0)) {
-      lo = mid;
-      plo = pm;
-    } else {
-      hi = mid;
-    }
+    const double px = horner(c, x);
+    if (px == 0.0) return x;
+    if ((px < 0) == rising) lo = x;
+    else hi = x;
+    const double dpx = horner(d, x);
+    double next = dpx != 0.0 ? x - px / dpx : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (next == x || !(hi - lo > 4 * 2.220446049250313e-16 * std::max(std::fabs(lo), std::fabs(hi)))) return next;
+    if (std::fabs(next - x) <= 2.220446049250313e-16 * std::fabs(x)) return next;
+    x = next;
   }
-  return 0.5 * (lo + hi);
+  return x;
 }
 
 /// Real roots of the polynomial with coefficients c (ascending powers) in the open

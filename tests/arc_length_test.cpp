@@ -31,7 +31,7 @@ reference::Spline reference_of(const CubicSpline<D>& s) {
 }  // namespace
 
 TEST(ArcLength, GaussLegendreRuleIsExactForDegree15) {
-  const auto& g = gauss_legendre8();
+  const GaussLegendre8 g;
   double wsum = 0, m14 = 0, m15 = 0;
   for (std::size_t i = 0; i < 8; ++i) {
     wsum += g.weight[i];

@@ -1,12 +1,18 @@
 // Exact arc length of a CubicSpline<D>: s(tau) = integral of |P'(t)| dt, and its inverse.
 //
 // Each segment is cut into panels on which the 8-point Gauss–Legendre rule is accurate to
-// about 1e-15 of the segment length. Panels are found once, adaptively (a panel is kept
+// about 1e-14 of the segment length. Panels are found once, adaptively (a panel is kept
 // when the rule over it agrees with the rule over its two halves), after first cutting
 // at the minima of the speed |P'(t)|: at a cusp the speed has a kink there (|P'| ~ |t - t0|),
 // and on either side it is smooth again. Panel-start arc lengths are summed with
 // compensation. Any length inside a panel is then one 8-point rule from the panel start,
 // which is at least as accurate as the panel's own rule. Total error <= 1e-14 L.
+//
+// Why shorter intervals are safe with fewer points: the n-point rule's error on an
+// interval of width w, for an integrand analytic in a Bernstein ellipse of half-width
+// rho, behaves like (w / 2 rho)^(2n). A panel accepted at relative 1e-14 by the 8-point
+// rule has (w / 2 rho)^16 <= 1e-14, so on any sub-interval of width <= w/8 the 4-point
+// rule errs by about (1/8)^8 (1e-14)^(1/2) ~ 6e-15 relative to that sub-interval's length.
 //
 // The inverse tau(s) finds the panel by binary search and solves s(t) = s by a Newton
 // iteration safeguarded by bisection on the panel's bracket.
@@ -15,6 +21,7 @@
 // tau(s) O(log n).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -23,16 +30,58 @@
 
 namespace splinepace {
 
-/// The 8-point Gauss–Legendre rule on [-1, 1] (nodes ascending).
+/// The 8-point Gauss–Legendre rule on [-1, 1] (nodes ascending; exact for degree 15).
 struct GaussLegendre8 {
-  std::array<double, 8> node;
-  std::array<double, 8> weight;
+  static constexpr std::array<double, 8> node{
+      -0.96028985649753623168, -0.79666647741362673959, -0.52553240991632898582, -0.18343464249564980494,
+      0.18343464249564980494,  0.52553240991632898582,  0.79666647741362673959,  0.96028985649753623168};
+  static constexpr std::array<double, 8> weight{
+      0.10122853629037625915, 0.22238103445337447054, 0.31370664587788728734, 0.36268378337836198297,
+      0.36268378337836198297, 0.31370664587788728734, 0.22238103445337447054, 0.10122853629037625915};
 };
-const GaussLegendre8& gauss_legendre8();
+
+/// The 4-point Gauss–Legendre rule on [-1, 1] (exact for degree 7), for short intervals.
+struct GaussLegendre4 {
+  static constexpr std::array<double, 4> node{-0.86113631159405257522, -0.33998104358485626480,
+                                              0.33998104358485626480, 0.86113631159405257522};
+  static constexpr std::array<double, 4> weight{0.34785484513745385737, 0.65214515486254614263,
+                                                0.65214515486254614263, 0.34785484513745385737};
+};
+
+/// n-point Gauss–Legendre arc length of `seg` over [t0, t1]. The squared speeds are
+/// formed first and square-rooted together, so the loop vectorizes; where a square could
+/// overflow or underflow (coordinates beyond ~1e145), norm() is used instead.
+template <class Rule, int D>
+inline double gauss_rule_arc_length(const Segment<D>& seg, double t0, double t1) {
+  constexpr std::size_t n = Rule::node.size();
+  const double half = 0.5 * (t1 - t0), mid = 0.5 * (t0 + t1);
+  std::array<double, n> sq;
+  bool safe = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec<D> d = seg.first_derivative(mid + half * Rule::node[i]);
+    sq[i] = dot(d, d);
+    safe &= (sq[i] > 1e-290) & (sq[i] < 1e290);
+  }
+  double sum = 0.0;
+  if (safe) {
+    for (std::size_t i = 0; i < n; ++i) sum += Rule::weight[i] * std::sqrt(sq[i]);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) sum += Rule::weight[i] * norm(seg.first_derivative(mid + half * Rule::node[i]));
+  }
+  return sum * half;
+}
+
+/// Arc length of segment `seg` over [t0, t1] by one 4-point rule.
+template <int D>
+inline double gauss4_arc_length(const Segment<D>& seg, double t0, double t1) {
+  return gauss_rule_arc_length<GaussLegendre4>(seg, t0, t1);
+}
 
 /// Arc length of segment `seg` over its local interval [t0, t1] by one 8-point rule.
 template <int D>
-double gauss_arc_length(const Segment<D>& seg, double t0, double t1);
+inline double gauss_arc_length(const Segment<D>& seg, double t0, double t1) {
+  return gauss_rule_arc_length<GaussLegendre8>(seg, t0, t1);
+}
 
 /// Arc-length table of a spline. Holds a pointer to the spline: the spline must outlive it.
 template <int D>

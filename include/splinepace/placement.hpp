@@ -1,12 +1,17 @@
 // Realization of target arc lengths on the curve ([HN] §3-2): find the point at arc length
 // L_k from P_1 for each target.
 //
-// Method::exact inverts the exact arc length of arc_length.hpp. It marches: the panel of
-// the previous sample is reused when the next target lies in it, and the Newton iteration
-// on s(t) - L = 0 (s by one 8-point Gauss–Legendre rule from the panel start) starts from a
-// second-order Taylor prediction t_prev + dL/v - v' dL^2/(2 v^3) and takes Halley steps,
-// safeguarded by bisection on the panel, stopping when the predicted next correction is
-// below rounding. Targets may come in any order; increasing ones cost amortized O(1).
+// Method::exact inverts the exact arc length of arc_length.hpp by a march. It keeps the
+// previous sample's parameter and its arc length as an unevaluated sum of two doubles, so
+// that s(t) for the next target is that sum plus the arc length of the short interval
+// between the two samples: errors then scale with the step, not with the total length,
+// and nothing drifts. The interval is integrated by a 4-point Gauss–Legendre rule when it
+// is at most 1/8 of its panel (there the 8-point rule's panel accuracy implies the
+// 4-point rule's, see arc_length.hpp), else by the 8-point rule from the panel start.
+// Each target starts from a second-order Taylor prediction t_prev + dL/v - v' dL^2/(2 v^3)
+// and takes Halley steps, safeguarded by bisection on the panel, stopping when the
+// predicted next correction is below rounding (one step in the usual case). Targets may
+// come in any order; increasing ones cost amortized O(1).
 // Deviation from [HN]: the paper's method replaces arc length by a linearization of
 // eq. (7) and a Euclidean distance; this method is exact to rounding instead.
 #pragma once
@@ -49,9 +54,12 @@ class ExactPlacer {
 
  private:
   const ArcLengthTable<D>* table_;
-  std::size_t panel_ = 0;
-  double t_ = 0.0;  // parameter of the previous sample (inside panel_)
-  double s_ = 0.0;  // its arc length
+  std::size_t panel_ = 0;  // panel of the previous sample
+  double t_ = 0.0;         // its local parameter
+  double s_hi_ = 0.0;      // its arc length, s_hi_ + s_lo_ (compensated)
+  double s_lo_ = 0.0;
+  double v_ = -1.0;        // speed |P'| and its derivative at t_ (v_ < 0: not known)
+  double dv_ = 0.0;
 };
 
 /// Places every target with ExactPlacer.

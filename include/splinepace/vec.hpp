@@ -58,6 +58,15 @@ double norm(const Vec<D>& a) {
   }
 }
 
+/// Euclidean length by sqrt(dot) where the squares can neither overflow nor underflow,
+/// else by norm(): the fast path for quadrature nodes, exact in both ranges.
+template <int D>
+inline double fast_norm(const Vec<D>& a) {
+  const double s = dot(a, a);
+  if (s > 1e-290 && s < 1e290) return std::sqrt(s);
+  return norm(a);
+}
+
 /// Largest absolute coordinate (the max-norm), used for scale-relative tolerances.
 template <int D>
 double max_abs(const Vec<D>& a) {

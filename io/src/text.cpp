@@ -53,7 +53,10 @@ OutputFile::OutputFile(const std::string& path) : path_(path) {
   if (std::filesystem::is_directory(path, ec)) fail(path, "is a directory; cannot write the output there");
   const std::filesystem::path target(path);
   const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  std::string pattern = (dir / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".tmp.XXXXXX";
+  std::string pattern = (dir / name).string();
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0) fail(path, std::string("cannot create the output file: ") + std::strerror(errno));
   file_ = ::fdopen(fd, "wb");
