@@ -35,7 +35,9 @@ struct PanelBuilder {
     const double halves = gauss_arc_length(seg, a, mid) + gauss_arc_length(seg, mid, b);
     const double err = std::fabs(whole - halves);
     const bool resolved = err <= tol * (b - a) / seg.h || err <= 4 * DBL_EPSILON * halves;
-    if (resolved || depth >= 60 || !(mid > a && mid < b)) {
+    // The depth and panel budgets only bound pathological input; smooth or cusped
+    // segments resolve far earlier.
+    if (resolved || depth >= 60 || starts.size() >= 4096 || !(mid > a && mid < b)) {
       starts.push_back(a);
       lengths.push_back(halves);
       return;

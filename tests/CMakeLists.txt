@@ -5,8 +5,10 @@ add_executable(splinepace_tests
   arc_length_test.cpp
   cubic_spline_test.cpp
   io_test.cpp
+  measures_test.cpp
   placement_test.cpp
-  rules_test.cpp)
+  rules_test.cpp
+  vec_test.cpp)
 target_link_libraries(splinepace_tests PRIVATE splinepace splinepace_io GTest::gtest GTest::gmock GTest::gtest_main
                                                splinepace_warnings)
 target_compile_definitions(splinepace_tests PRIVATE SPLINEPACE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -199,6 +199,37 @@ TEST_F(Cli, BadInputGetsOneLineErrorWithFileAndLine) {
                         1, "points[1][1] is null");
 }
 
+TEST_F(Cli, HostileInputIsRejectedOnOneLine) {
+  std::string garbage;
+  for (int i = 0; i < 3000; ++i) garbage += static_cast<char>((i * 7919 + 13) % 256);
+  const Result g = run({"sample", "--in", write("g.bin", garbage), "--count", "5"});
+  expect_one_line_error(g, 1, "g.bin:");
+  for (char c : g.err.substr(0, g.err.size() - 1)) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "unprintable byte in message";
+  expect_one_line_error(run({"sample", "--in", write("o.json", R"({"points": [[0, 0], [1e99999, 1]]})"), "--count", "3"}),
+                        1, "number overflow");
+  std::string deep = "{\"points\": " + std::string(20000, '[') + std::string(20000, ']') + "}";
+  expect_one_line_error(run({"sample", "--in", write("d.json", deep), "--count", "3"}), 1, "points[0] must be an array");
+  expect_one_line_error(run({"sample", "--in", write("s.json", R"({"points": [[0, 0], ["1", 2]]})"), "--count", "3"}), 1,
+                        "points[1][0] is string");
+  expect_one_line_error(run({"sample", "--in", write("w.csv", "x,y,w\n0,0,1\n1,1,1\n"), "--count", "3"}), 1,
+                        "w.csv:1: unknown column 'w'");
+  expect_one_line_error(run({"sample", "--in", write("n.csv", "x,q\n0,0\n1,1\n"), "--count", "3"}), 1,
+                        "unknown column 'q'");
+}
+
+TEST_F(Cli, HugeAndTinyCoordinatesGiveFiniteOutputOrAClearError) {
+  for (std::string scale : {"1e150", "1e-150", "1e300"}) {
+    const std::string in = write("p.csv", "0,0\n" + scale + "," + scale + "\n2" + scale.substr(1) + ",0\n");
+    const Result r = run({"sample", "--in", in, "--count", "9"});
+    ASSERT_EQ(r.status, 0) << scale << ": " << r.err;
+    EXPECT_EQ(r.out.find("nan"), std::string::npos);
+    EXPECT_EQ(r.out.find("inf"), std::string::npos);
+  }
+  // At 1e-300 the chord-length coefficients a3 ~ 1/h^2 overflow a double: a clear error.
+  const Result tiny = run({"sample", "--in", write("t.csv", "0,0\n1e-300,1e-300\n2e-300,0\n"), "--count", "3"});
+  expect_one_line_error(tiny, 1, "overflow");
+}
+
 TEST_F(Cli, BadUsageExitsTwo) {
   const std::string in = write("p.csv", "0,0\n1,1\n");
   for (std::string count : {"0", "1", "-1", "1e30", "abc", "2.5"}) {

@@ -1,5 +1,6 @@
 #include "splinepace/io/csv.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <system_error>
@@ -43,6 +44,14 @@ bool split_fields(std::string_view line, std::vector<std::string_view>& fields, 
 
 [[noreturn]] void fail_at(const std::string& source, std::size_t line, const std::string& what) {
   throw Error(ErrorCode::parse_error, source + ":" + std::to_string(line) + ": " + what);
+}
+
+/// A header name fit to appear unquoted in a message: short, letters, digits, '_' or '-'.
+bool plain_name(const std::string& name) {
+  if (name.empty() || name.size() > 40) return false;
+  for (unsigned char c : name)
+    if (!(std::isalnum(c) || c == '_' || c == '-')) return false;
+  return true;
 }
 
 std::string unquote(std::string_view s) {
@@ -104,7 +113,8 @@ CsvTable parse_csv(std::string_view text, const std::string& source, std::size_t
            " like the " + (table.header.empty() ? "first row" : "header"));
     for (std::size_t c = 0; c < fields.size(); ++c) {
       double v = 0.0;
-      const std::string col = table.header.empty() ? "column " + std::to_string(c + 1) : table.header[c];
+      const std::string col = table.header.empty() || !plain_name(table.header[c]) ? "column " + std::to_string(c + 1)
+                                                                                  : table.header[c];
       switch (parse_double(fields[c], v)) {
         case Parsed::number: break;
         case Parsed::not_a_number:
