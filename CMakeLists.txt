@@ -37,6 +37,7 @@ endif()
 add_library(splinepace
   src/arc_length.cpp
   src/cubic_spline.cpp
+  src/implicit.cpp
   src/measures.cpp
   src/placement.cpp
   src/rules.cpp)

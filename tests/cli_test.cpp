@@ -258,6 +258,35 @@ TEST_F(Cli, OutputIsWrittenCompletelyOrNotAtAll) {
     EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr(".tmp."))) << "temporary file left behind";
 }
 
+TEST_F(Cli, ImplicitPrintsCoefficientsThatVanishOnTheCurve) {
+  for (bool local : {false, true}) {
+    std::vector<std::string> args{"implicit", "--in", figure8(), "--extra", "last", "--out", path("i.json")};
+    if (local) args.push_back("--local");
+    const Result r = run(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(slurp(path("i.json")));
+    EXPECT_EQ(j["form"], local ? "local" : "global");
+    ASSERT_EQ(j["segments"].size(), 19u);
+    for (const auto& seg : j["segments"]) {
+      // F at the segment's midpoint, from the printed a, b and A..J, is ~0 next to |grad F|.
+      const double t = seg["t_length"].get<double>() / 2;
+      auto cubic = [t](const nlohmann::json& c) {
+        return c[0].get<double>() + t * (c[1].get<double>() + t * (c[2].get<double>() + t * c[3].get<double>()));
+      };
+      double x = cubic(seg["a"]), y = cubic(seg["b"]);
+      if (local) x -= seg["origin"][0].get<double>(), y -= seg["origin"][1].get<double>();
+      auto k = [&](const char* n) { return seg[n].get<double>(); };
+      const double f = k("A") * x * x * x + k("B") * y * y * y + k("C") * x * x * y + k("D") * x * y * y +
+                       k("E") * x * x + k("F") * y * y + k("G") * x * y + k("H") * x + k("I") * y + k("J");
+      const double fx = 3 * k("A") * x * x + 2 * k("C") * x * y + k("D") * y * y + 2 * k("E") * x + k("G") * y + k("H");
+      const double fy = 3 * k("B") * y * y + k("C") * x * x + 2 * k("D") * x * y + 2 * k("F") * y + k("G") * x + k("I");
+      EXPECT_LE(std::fabs(f), 1e-9 * std::hypot(fx, fy) * 100) << seg["segment"];
+    }
+    EXPECT_EQ(j["segments"][18]["runout"], true);
+  }
+  expect_one_line_error(run({"implicit", "--in", "-"}, "0,0,0\n1,1,1\n"), 2, "planar curves only");
+}
+
 TEST_F(Cli, SummaryOnlyPrintsJson) {
   const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--count", "1000", "--summary-only"});
   ASSERT_EQ(r.status, 0) << r.err;

@@ -4,6 +4,7 @@
 #include "splinepace/arc_length.hpp"
 #include "splinepace/cubic_spline.hpp"
 #include "splinepace/error.hpp"
+#include "splinepace/implicit.hpp"
 #include "splinepace/measures.hpp"
 #include "splinepace/placement.hpp"
 #include "splinepace/rules.hpp"

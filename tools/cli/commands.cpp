@@ -202,6 +202,33 @@ int run_measure(const io::PointData& data, const SplineArgs& sa, const MeasureAr
   return 0;
 }
 
+int run_implicit(const io::PointData& data, const SplineArgs& sa, const ImplicitArgs& a) {
+  if (io::same_file(sa.in, a.out)) usage_error("--out " + a.out + " is the input file; refusing to overwrite it");
+  if (data.dimension != 2)
+    throw Error(ErrorCode::invalid_argument, data.source + ": the implicit form of [HN] eq. (2) is defined for planar "
+                                                           "curves only; this input is 3D");
+  const CubicSpline<2> spline = fit_from<2>(data, sa);
+  static constexpr const char* names[] = {"A", "B", "C", "D", "E", "F", "G", "H", "I", "J"};
+  nlohmann::json segs = nlohmann::json::array();
+  for (std::size_t i = 0; i < spline.segments().size(); ++i) {
+    const Segment<2>& seg = spline.segments()[i];
+    const ImplicitCubic f = a.local ? implicitize_local(seg) : implicitize(seg);
+    nlohmann::json j{{"segment", i + 1},
+                     {"t_length", seg.h},
+                     {"a", {seg.a[0][0], seg.a[1][0], seg.a[2][0], seg.a[3][0]}},
+                     {"b", {seg.a[0][1], seg.a[1][1], seg.a[2][1], seg.a[3][1]}}};
+    for (std::size_t k = 0; k < 10; ++k) j[names[k]] = f.coeff[k];
+    if (a.local) j["origin"] = {f.origin[0], f.origin[1]};
+    if (i >= spline.path_segment_count()) j["runout"] = true;
+    segs.push_back(std::move(j));
+  }
+  nlohmann::json doc{{"form", a.local ? "local" : "global"}, {"segments", std::move(segs)}};
+  io::OutputFile out(a.out);
+  out.write(doc.dump(2) + "\n");
+  out.commit();
+  return 0;
+}
+
 }  // namespace
 
 Commands::Commands(CLI::App& app) {
@@ -223,6 +250,13 @@ Commands::Commands(CLI::App& app) {
   measure_->add_option("--m1", measure_args_.m1, "sample method 1 density: points per segment (default 9)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
   measure_->add_option("--out", measure_args_.out, "output JSON file or - for stdout (default)");
+
+  implicit_ = app.add_subcommand("implicit", "print each segment's coefficients and the implicit form A..J of "
+                                             "[HN] eq. (2) as JSON (2D only)");
+  add_spline_options(*implicit_, spline_);
+  implicit_->add_flag("--local", implicit_args_.local,
+                      "segment start moved to the origin: F is then evaluated at (x - a0, y - b0)");
+  implicit_->add_option("--out", implicit_args_.out, "output JSON file or - for stdout (default)");
 }
 
 int Commands::run() {
@@ -234,6 +268,7 @@ int Commands::run() {
                  : run_sample<2>(data, spline_, sample_args_, t_start);
   if (measure_->parsed())
     return three ? run_measure<3>(data, spline_, measure_args_) : run_measure<2>(data, spline_, measure_args_);
+  if (implicit_->parsed()) return run_implicit(data, spline_, implicit_args_);
   return 2;
 }
 

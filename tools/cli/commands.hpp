@@ -31,6 +31,11 @@ struct MeasureArgs {
   std::size_t m1 = 9;
 };
 
+struct ImplicitArgs {
+  std::string out = "-";
+  bool local = false;
+};
+
 class Commands {
  public:
   explicit Commands(CLI::App& app);
@@ -41,9 +46,11 @@ class Commands {
  private:
   CLI::App* sample_ = nullptr;
   CLI::App* measure_ = nullptr;
+  CLI::App* implicit_ = nullptr;
   SplineArgs spline_;
   SampleArgs sample_args_;
   MeasureArgs measure_args_;
+  ImplicitArgs implicit_args_;
 };
 
 }  // namespace splinepace::cli
