@@ -39,6 +39,7 @@ add_library(splinepace
   src/cubic_spline.cpp
   src/implicit.cpp
   src/measures.cpp
+  src/paper_method.cpp
   src/placement.cpp
   src/rules.cpp)
 add_library(splinepace::splinepace ALIAS splinepace)

@@ -7,6 +7,7 @@ add_executable(splinepace_tests
   implicit_test.cpp
   io_test.cpp
   measures_test.cpp
+  paper_method_test.cpp
   placement_test.cpp
   rules_test.cpp
   vec_test.cpp)

@@ -6,6 +6,7 @@
 #include "splinepace/error.hpp"
 #include "splinepace/implicit.hpp"
 #include "splinepace/measures.hpp"
+#include "splinepace/paper_method.hpp"
 #include "splinepace/placement.hpp"
 #include "splinepace/rules.hpp"
 #include "splinepace/vec.hpp"
