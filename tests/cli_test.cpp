@@ -287,6 +287,33 @@ TEST_F(Cli, ImplicitPrintsCoefficientsThatVanishOnTheCurve) {
   expect_one_line_error(run({"implicit", "--in", "-"}, "0,0,0\n1,1,1\n"), 2, "planar curves only");
 }
 
+TEST_F(Cli, PaperMethodReportsWhatItCostsInAccuracy) {
+  const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--count", "41", "--method", "paper",
+                        "--out", path("p.json")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(path("p.json")));
+  ASSERT_EQ(j["samples"].size(), 41u);
+  const auto& p = j["summary"]["paper"];
+  EXPECT_NEAR(p["max_rel_spacing_error"].get<double>(), 0.785, 0.00785);  // paper-notes §4, 1 %
+  EXPECT_NEAR(p["rms_rel_spacing_error"].get<double>(), 0.175, 0.00175);
+  EXPECT_NEAR(p["raw_end_overshoot"].get<double>(), 4.58e-2, 4.58e-4);
+  EXPECT_EQ(p["stats"]["on_data_point"], 2);
+  const auto& mid = j["samples"][20];
+  EXPECT_NEAR(std::hypot(mid["x"].get<double>(), mid["y"].get<double>()), 0.527, 0.00527);
+  EXPECT_EQ(j["samples"][40]["x"], 0.0);
+  for (std::vector<std::string> opt : {std::vector<std::string>{"--carry", "linear"}, {"--correction", "index"},
+                                       {"--correction", "none"}, {"--grad", "implicit-local"},
+                                       {"--grad", "parametric"}, {"--length", "exact"}, {"--m1", "20"}}) {
+    std::vector<std::string> args{"sample", "--in", figure8(), "--extra", "last", "--count", "41", "--method", "paper"};
+    args.insert(args.end(), opt.begin(), opt.end());
+    const Result o = run(args);
+    EXPECT_EQ(o.status, 0) << opt[0] << " " << opt[1] << ": " << o.err;
+    EXPECT_EQ(csv_rows(o.out).size(), 42u);
+  }
+  expect_one_line_error(run({"sample", "--in", "-", "--count", "3", "--method", "paper"}, "0,0,0\n1,1,1\n2,0,1\n"), 2,
+                        "planar curves only");
+}
+
 TEST_F(Cli, SummaryOnlyPrintsJson) {
   const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--count", "1000", "--summary-only"});
   ASSERT_EQ(r.status, 0) << r.err;

@@ -180,6 +180,75 @@ int run_sample(const io::PointData& data, const SplineArgs& sa, const SampleArgs
   return 0;
 }
 
+/// --method paper: the whole walk runs first (it is sequential and needs the end
+/// correction), then the samples are written.
+int run_sample_paper(const io::PointData& data, const SplineArgs& sa, const SampleArgs& a, Clock::time_point t_start) {
+  const std::size_t count = parse_count(a.count);
+  if (data.dimension != 2)
+    usage_error(data.source + ": the paper's method is defined for planar curves only (its implicit form, "
+                              "eq. (2), needs 2D); use --method exact for 3D");
+  if (!a.summary_only && io::same_file(sa.in, a.out))
+    usage_error("--out " + a.out + " is the input file; refusing to overwrite it");
+  const double t_read = ms_since(t_start);
+  auto t0 = Clock::now();
+  const CubicSpline<2> spline = fit_from<2>(data, sa);
+  const ArcLengthTable<2> table(spline);
+  const double t_fit = ms_since(t0);
+  PaperOptions opt;
+  opt.m1 = a.m1;
+  opt.length = a.length == "exact" ? LengthAxis::exact : LengthAxis::polyline;
+  opt.carry = a.carry == "linear" ? Carry::linear : Carry::euclid;
+  opt.correction = a.correction == "index" ? Correction::index
+                   : a.correction == "none" ? Correction::none
+                                            : Correction::param;
+  opt.gradient = a.grad == "implicit-local" ? Gradient::implicit_local
+                 : a.grad == "parametric"   ? Gradient::parametric
+                                            : Gradient::implicit;
+  t0 = Clock::now();
+  const std::vector<double> u = uniform_positions(count);
+  const PaperResult res = place_paper(table, u, opt);
+  const double t_place = ms_since(t0);
+  const PaperAccuracy acc = paper_accuracy(table, u, res);
+  nlohmann::json j = spline_summary(data, sa, spline);
+  j["rule"] = a.rule;
+  j["method"] = "paper";
+  j["count"] = count;
+  j["length"] = table.path_length();
+  j["paper"] = {{"m1", a.m1},
+                {"length_axis", a.length},
+                {"carry", a.carry},
+                {"correction", a.correction},
+                {"grad", a.grad},
+                {"total_length_used", res.total_length},
+                {"raw_end_tau", res.raw_end_tau},
+                {"raw_end_overshoot", res.raw_end_overshoot},
+                {"max_rel_spacing_error", acc.max_rel_spacing_error},
+                {"rms_rel_spacing_error", acc.rms_rel_spacing_error},
+                {"max_distance_to_exact", acc.max_distance_to_exact},
+                {"stats",
+                 {{"steps", res.stats.steps},
+                  {"carries", res.stats.carries},
+                  {"x_steps", res.stats.x_steps},
+                  {"y_steps", res.stats.y_steps},
+                  {"fallbacks", res.stats.fallbacks},
+                  {"extrapolated", res.stats.extrapolated},
+                  {"on_data_point", res.stats.on_data_point}}}};
+  j["timings_ms"] = {{"read", t_read}, {"fit", t_fit}, {"place", t_place}};
+  if (a.summary_only) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  const io::OutputFormat format = a.format.empty() ? io::format_for_path(a.out)
+                                  : a.format == "json" ? io::OutputFormat::json
+                                                       : io::OutputFormat::csv;
+  io::OutputFile out(a.out);
+  io::SampleWriter<2> writer(out, format);
+  for (std::size_t k = 0; k < res.samples.size(); ++k) writer.write(k + 1, res.samples[k]);
+  writer.finish(j);
+  out.commit();
+  return 0;
+}
+
 template <int D>
 int run_measure(const io::PointData& data, const SplineArgs& sa, const MeasureArgs& a) {
   if (io::same_file(sa.in, a.out)) usage_error("--out " + a.out + " is the input file; refusing to overwrite it");
@@ -238,8 +307,19 @@ Commands::Commands(CLI::App& app) {
       ->check(CLI::IsMember({"uniform"}));
   sample_->add_option("--count", sample_args_.count, "number of samples M, first and last included (2..10^9)")
       ->required();
-  sample_->add_option("--method", sample_args_.method, "realization: exact (to rounding)")
-      ->check(CLI::IsMember({"exact"}));
+  sample_->add_option("--method", sample_args_.method,
+                      "realization: exact (to rounding, default) or paper (the paper's sample method 2, 2D)")
+      ->check(CLI::IsMember({"exact", "paper"}));
+  sample_->add_option("--m1", sample_args_.m1, "paper: sample method 1 points per segment (default 9)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+  sample_->add_option("--length", sample_args_.length, "paper: length axis poly (default) or exact")
+      ->check(CLI::IsMember({"poly", "exact"}));
+  sample_->add_option("--carry", sample_args_.carry, "paper: distance carried past a data point: euclid (default), linear")
+      ->check(CLI::IsMember({"euclid", "linear"}));
+  sample_->add_option("--correction", sample_args_.correction, "paper: end correction param (default), index, none")
+      ->check(CLI::IsMember({"param", "index", "none"}));
+  sample_->add_option("--grad", sample_args_.grad, "paper: slope from implicit (default), implicit-local, parametric")
+      ->check(CLI::IsMember({"implicit", "implicit-local", "parametric"}));
   sample_->add_option("--out", sample_args_.out, "output FILE.csv, FILE.json or - for stdout (default)");
   sample_->add_option("--format", sample_args_.format, "csv or json (default: from the --out extension, else csv)")
       ->check(CLI::IsMember({"csv", "json"}));
@@ -263,6 +343,7 @@ int Commands::run() {
   const auto t_start = Clock::now();
   const io::PointData data = io::read_points(spline_.in);
   const bool three = data.dimension == 3;
+  if (sample_->parsed() && sample_args_.method == "paper") return run_sample_paper(data, spline_, sample_args_, t_start);
   if (sample_->parsed())
     return three ? run_sample<3>(data, spline_, sample_args_, t_start)
                  : run_sample<2>(data, spline_, sample_args_, t_start);

@@ -24,6 +24,12 @@ struct SampleArgs {
   std::string count;
   std::string method = "exact";
   bool summary_only = false;
+  // The paper's method (paper-notes.md §5).
+  std::size_t m1 = 9;
+  std::string length = "poly";
+  std::string carry = "euclid";
+  std::string correction = "param";
+  std::string grad = "implicit";
 };
 
 struct MeasureArgs {
