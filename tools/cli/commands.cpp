@@ -122,6 +122,12 @@ std::size_t parse_count(const std::string& text) {
   return static_cast<std::size_t>(v);
 }
 
+/// --format if given, else from the --out extension.
+io::OutputFormat output_format(const SampleArgs& a) {
+  if (a.format.empty()) return io::format_for_path(a.out);
+  return a.format == "json" ? io::OutputFormat::json : io::OutputFormat::csv;
+}
+
 template <int D>
 nlohmann::json spline_summary(const io::PointData& data, const SplineArgs& a, const CubicSpline<D>& spline) {
   return {{"input", data.source},       {"dimension", D},
@@ -169,9 +175,7 @@ int run_sample(const io::PointData& data, const SplineArgs& sa, const SampleArgs
     std::cout << summary(ms_since(t0)).dump(2) << "\n";
     return 0;
   }
-  const io::OutputFormat format = a.format.empty() ? io::format_for_path(a.out)
-                                  : a.format == "json" ? io::OutputFormat::json
-                                                       : io::OutputFormat::csv;
+  const io::OutputFormat format = output_format(a);
   io::OutputFile out(a.out);
   io::SampleWriter<D> writer(out, format);
   for (std::size_t k = 1; k <= count; ++k) writer.write(k, place(k));
@@ -238,9 +242,7 @@ int run_sample_paper(const io::PointData& data, const SplineArgs& sa, const Samp
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  const io::OutputFormat format = a.format.empty() ? io::format_for_path(a.out)
-                                  : a.format == "json" ? io::OutputFormat::json
-                                                       : io::OutputFormat::csv;
+  const io::OutputFormat format = output_format(a);
   io::OutputFile out(a.out);
   io::SampleWriter<2> writer(out, format);
   for (std::size_t k = 0; k < res.samples.size(); ++k) writer.write(k + 1, res.samples[k]);
