@@ -58,7 +58,8 @@ class ExactPlacer {
   double t_ = 0.0;         // its local parameter
   double s_hi_ = 0.0;      // its arc length, s_hi_ + s_lo_ (compensated)
   double s_lo_ = 0.0;
-  double v_ = -1.0;        // speed |P'| and its derivative at t_ (v_ < 0: not known)
+  double v_ = -1.0;        // speed and its derivative at the last Halley point, within one
+                           // tiny step of t_: the next prediction (v_ < 0: not known)
   double dv_ = 0.0;
 };
 

@@ -128,6 +128,39 @@ io::OutputFormat output_format(const SampleArgs& a) {
   return a.format == "json" ? io::OutputFormat::json : io::OutputFormat::csv;
 }
 
+void refuse_overwriting_input(const std::string& in, const std::string& out) {
+  if (io::same_file(in, out)) usage_error("--out " + out + " is the input file; refusing to overwrite it");
+}
+
+void require_planar(const io::PointData& data, const std::string& what) {
+  if (data.dimension != 2)
+    usage_error(data.source + ": " + what + " is defined for planar curves only; this input is 3D");
+}
+
+void write_json(const std::string& path, const nlohmann::json& doc) {
+  io::OutputFile out(path);
+  out.write(doc.dump(2) + "\n");
+  out.commit();
+}
+
+/// Writes samples 1..count from `produce(k)` to --out (or, with --summary-only, produces
+/// them all and prints only the summary); `summary()` is called after the last sample.
+template <int D, class Produce, class Summary>
+int emit_samples(const SampleArgs& a, std::size_t count, Produce produce, Summary summary) {
+  if (a.summary_only) {
+    for (std::size_t k = 1; k <= count; ++k) produce(k);
+    std::cout << summary().dump(2) << "\n";
+    return 0;
+  }
+  io::OutputFile out(a.out);
+  io::SampleWriter<D> writer(out, output_format(a));
+  for (std::size_t k = 1; k <= count; ++k) writer.write(k, produce(k));
+  writer.finish(summary());
+  out.commit();
+  return 0;
+}
+
+
 template <int D>
 nlohmann::json spline_summary(const io::PointData& data, const SplineArgs& a, const CubicSpline<D>& spline) {
   return {{"input", data.source},       {"dimension", D},
@@ -140,8 +173,7 @@ nlohmann::json spline_summary(const io::PointData& data, const SplineArgs& a, co
 template <int D>
 int run_sample(const io::PointData& data, const SplineArgs& sa, const SampleArgs& a, Clock::time_point t_start) {
   const std::size_t count = parse_count(a.count);
-  if (!a.summary_only && io::same_file(sa.in, a.out))
-    usage_error("--out " + a.out + " is the input file; refusing to overwrite it");
+  if (!a.summary_only) refuse_overwriting_input(sa.in, a.out);
   const double t_read = ms_since(t_start);
   auto t0 = Clock::now();
   const CubicSpline<D> spline = fit_from<D>(data, sa);
@@ -159,7 +191,7 @@ int run_sample(const io::PointData& data, const SplineArgs& sa, const SampleArgs
     max_abs_error = std::max(max_abs_error, std::fabs(s.s - s.target));
     return s;
   };
-  auto summary = [&](double t_place) {
+  auto summary = [&] {
     nlohmann::json j = spline_summary(data, sa, spline);
     j["rule"] = a.rule;
     j["method"] = a.method;
@@ -167,32 +199,18 @@ int run_sample(const io::PointData& data, const SplineArgs& sa, const SampleArgs
     j["length"] = length;
     j["max_abs_s_error"] = max_abs_error;
     j["max_rel_step_error"] = max_abs_error / (length / static_cast<double>(count - 1));
-    j["timings_ms"] = {{"read", t_read}, {"fit", t_fit}, {"arc_length_table", t_table}, {"place", t_place}};
+    j["timings_ms"] = {{"read", t_read}, {"fit", t_fit}, {"arc_length_table", t_table}, {"place", ms_since(t0)}};
     return j;
   };
-  if (a.summary_only) {
-    for (std::size_t k = 1; k <= count; ++k) place(k);
-    std::cout << summary(ms_since(t0)).dump(2) << "\n";
-    return 0;
-  }
-  const io::OutputFormat format = output_format(a);
-  io::OutputFile out(a.out);
-  io::SampleWriter<D> writer(out, format);
-  for (std::size_t k = 1; k <= count; ++k) writer.write(k, place(k));
-  writer.finish(summary(ms_since(t0)));
-  out.commit();
-  return 0;
+  return emit_samples<D>(a, count, place, summary);
 }
 
 /// --method paper: the whole walk runs first (it is sequential and needs the end
 /// correction), then the samples are written.
 int run_sample_paper(const io::PointData& data, const SplineArgs& sa, const SampleArgs& a, Clock::time_point t_start) {
   const std::size_t count = parse_count(a.count);
-  if (data.dimension != 2)
-    usage_error(data.source + ": the paper's method is defined for planar curves only (its implicit form, "
-                              "eq. (2), needs 2D); use --method exact for 3D");
-  if (!a.summary_only && io::same_file(sa.in, a.out))
-    usage_error("--out " + a.out + " is the input file; refusing to overwrite it");
+  require_planar(data, "the paper's method (its implicit form, eq. (2), needs 2D; use --method exact)");
+  if (!a.summary_only) refuse_overwriting_input(sa.in, a.out);
   const double t_read = ms_since(t_start);
   auto t0 = Clock::now();
   const CubicSpline<2> spline = fit_from<2>(data, sa);
@@ -238,22 +256,13 @@ int run_sample_paper(const io::PointData& data, const SplineArgs& sa, const Samp
                   {"extrapolated", res.stats.extrapolated},
                   {"on_data_point", res.stats.on_data_point}}}};
   j["timings_ms"] = {{"read", t_read}, {"fit", t_fit}, {"place", t_place}};
-  if (a.summary_only) {
-    std::cout << j.dump(2) << "\n";
-    return 0;
-  }
-  const io::OutputFormat format = output_format(a);
-  io::OutputFile out(a.out);
-  io::SampleWriter<2> writer(out, format);
-  for (std::size_t k = 0; k < res.samples.size(); ++k) writer.write(k + 1, res.samples[k]);
-  writer.finish(j);
-  out.commit();
-  return 0;
+  return emit_samples<2>(
+      a, count, [&](std::size_t k) { return res.samples[k - 1]; }, [&] { return j; });
 }
 
 template <int D>
 int run_measure(const io::PointData& data, const SplineArgs& sa, const MeasureArgs& a) {
-  if (io::same_file(sa.in, a.out)) usage_error("--out " + a.out + " is the input file; refusing to overwrite it");
+  refuse_overwriting_input(sa.in, a.out);
   const CubicSpline<D> spline = fit_from<D>(data, sa);
   const ArcLengthTable<D> table(spline);
   nlohmann::json j = spline_summary(data, sa, spline);
@@ -267,17 +276,13 @@ int run_measure(const io::PointData& data, const SplineArgs& sa, const MeasureAr
     segs.push_back(std::move(s));
   }
   j["segments"] = std::move(segs);
-  io::OutputFile out(a.out);
-  out.write(j.dump(2) + "\n");
-  out.commit();
+  write_json(a.out, j);
   return 0;
 }
 
 int run_implicit(const io::PointData& data, const SplineArgs& sa, const ImplicitArgs& a) {
-  if (io::same_file(sa.in, a.out)) usage_error("--out " + a.out + " is the input file; refusing to overwrite it");
-  if (data.dimension != 2)
-    throw Error(ErrorCode::invalid_argument, data.source + ": the implicit form of [HN] eq. (2) is defined for planar "
-                                                           "curves only; this input is 3D");
+  refuse_overwriting_input(sa.in, a.out);
+  require_planar(data, "the implicit form of [HN] eq. (2)");
   const CubicSpline<2> spline = fit_from<2>(data, sa);
   static constexpr const char* names[] = {"A", "B", "C", "D", "E", "F", "G", "H", "I", "J"};
   nlohmann::json segs = nlohmann::json::array();
@@ -293,10 +298,7 @@ int run_implicit(const io::PointData& data, const SplineArgs& sa, const Implicit
     if (i >= spline.path_segment_count()) j["runout"] = true;
     segs.push_back(std::move(j));
   }
-  nlohmann::json doc{{"form", a.local ? "local" : "global"}, {"segments", std::move(segs)}};
-  io::OutputFile out(a.out);
-  out.write(doc.dump(2) + "\n");
-  out.commit();
+  write_json(a.out, {{"form", a.local ? "local" : "global"}, {"segments", std::move(segs)}});
   return 0;
 }
 
