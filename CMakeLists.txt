@@ -37,6 +37,7 @@ endif()
 add_library(splinepace
   src/arc_length.cpp
   src/cubic_spline.cpp
+  src/curvature_rule.cpp
   src/implicit.cpp
   src/measures.cpp
   src/paper_method.cpp
@@ -56,6 +57,7 @@ target_link_libraries(splinepace PRIVATE $<BUILD_INTERFACE:splinepace_warnings>
 find_package(nlohmann_json 3 REQUIRED)
 add_library(splinepace_io
   io/src/csv.cpp
+  io/src/numbers.cpp
   io/src/points.cpp
   io/src/samples.cpp
   io/src/text.cpp)

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(splinepace_tests
   arc_length_test.cpp
   cubic_spline_test.cpp
+  curvature_rule_test.cpp
   implicit_test.cpp
   io_test.cpp
   measures_test.cpp

@@ -321,3 +321,132 @@ TEST_F(Cli, SummaryOnlyPrintsJson) {
   EXPECT_EQ(j["count"], 1000);
   EXPECT_TRUE(j.contains("timings_ms"));
 }
+
+namespace {
+
+std::string cos43_increments() {
+  std::string text = "# Fig. 6: d_i = |cos(pi i / 21)|, i = 1..42\n";
+  for (int i = 1; i <= 42; ++i) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g\n", std::fabs(std::cos(M_PI * i / 21.0)));
+    text += buf;
+  }
+  return text;
+}
+
+double distance_to_origin(const nlohmann::json& sample) {
+  return std::hypot(sample["x"].get<double>(), sample["y"].get<double>());
+}
+
+}  // namespace
+
+TEST_F(Cli, CurvatureRuleReproducesFigureFive) {
+  // paper-notes §3, Fig. 5: sample 21 is 7.5 units off the crossing by the paper's method
+  // and 7.3 by the exact one (given to 2 digits: allow 1 % of 7.5).
+  for (const std::string method : {"paper", "exact"}) {
+    const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--rule", "curvature", "--count", "41",
+                          "--method", method, "--out", path("c.json")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(slurp(path("c.json")));
+    ASSERT_EQ(j["samples"].size(), 41u);
+    EXPECT_EQ(j["summary"]["rule"]["name"], "curvature");
+    EXPECT_NEAR(distance_to_origin(j["samples"][20]), method == "paper" ? 7.5 : 7.3, 0.075) << method;
+    EXPECT_EQ(j["samples"][40]["x"], 0.0);
+    // Slow in the loops, fast on the diagonals: the largest step is many times the smallest.
+    double lo = 1e300, hi = 0;
+    for (std::size_t k = 1; k < 41; ++k) {
+      const double ds = j["samples"][k]["s"].get<double>() - j["samples"][k - 1]["s"].get<double>();
+      lo = std::min(lo, ds);
+      hi = std::max(hi, ds);
+    }
+    EXPECT_GT(hi / lo, 3.0) << method;
+  }
+  // The parameter-space reading moves the samples.
+  const Result a = run({"sample", "--in", figure8(), "--extra", "last", "--rule", "curvature", "--count", "41"});
+  const Result b = run({"sample", "--in", figure8(), "--extra", "last", "--rule", "curvature", "--count", "41",
+                        "--curv-measure", "dt"});
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NE(a.out, b.out);
+  // In 3D the exact method takes the curvature rule too.
+  const Result d = run({"sample", "--in", "-", "--rule", "curvature", "--count", "5"}, "0,0,0\n1,1,0\n2,0,1\n3,1,1\n");
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_EQ(csv_rows(d.out).size(), 6u);
+}
+
+TEST_F(Cli, IncrementsAndPositionsRules) {
+  const std::string inc = write("cos.txt", cos43_increments());
+  for (const std::string method : {"exact", "paper"}) {
+    const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--rule", "increments", "--increments", inc,
+                          "--method", method, "--out", path("i.json")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(slurp(path("i.json")));
+    ASSERT_EQ(j["samples"].size(), 43u);  // 42 increments + the first sample
+    EXPECT_EQ(j["summary"]["count"], 43);
+    EXPECT_EQ(j["summary"]["rule"]["file"], inc);
+    if (method == "exact") {
+      // Each target step is L d_i / sum(d): the rule's spacing, placed to rounding.
+      double sum = 0;
+      for (int i = 1; i <= 42; ++i) sum += std::fabs(std::cos(M_PI * i / 21.0));
+      const double L = j["summary"]["length"].get<double>();
+      for (int i = 1; i <= 42; ++i) {
+        const double ds = j["samples"][i]["s"].get<double>() - j["samples"][i - 1]["s"].get<double>();
+        EXPECT_NEAR(ds, L * std::fabs(std::cos(M_PI * i / 21.0)) / sum, 1e-10 * L) << i;
+      }
+    }
+  }
+  // The same motion as positions: u_1 = 0, u_{k+1} = u_k + d_k.
+  std::string pos = "u\n0\n";
+  double u = 0;
+  for (int i = 1; i <= 42; ++i) {
+    u += std::fabs(std::cos(M_PI * i / 21.0));
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g\n", u);
+    pos += buf;
+  }
+  const std::string posf = write("pos.csv", pos);
+  const Result a = run({"sample", "--in", figure8(), "--extra", "last", "--rule", "increments", "--increments", inc});
+  const Result b = run({"sample", "--in", figure8(), "--extra", "last", "--rule", "positions", "--positions", posf,
+                        "--count", "43"});
+  ASSERT_EQ(b.status, 0) << b.err;
+  const auto ra = csv_rows(a.out), rb = csv_rows(b.out);
+  ASSERT_EQ(ra.size(), rb.size());
+  for (std::size_t k = 1; k < ra.size(); ++k) EXPECT_NEAR(std::stod(ra[k][6]), std::stod(rb[k][6]), 1e-9) << k;
+}
+
+TEST_F(Cli, BadRuleFilesNameTheLine) {
+  const std::string f8 = figure8();
+  auto sample = [&](const std::string& rule, const std::string& file, const std::string& text) {
+    return run({"sample", "--in", f8, "--rule", rule, "--" + rule, write(file, text)});
+  };
+  expect_one_line_error(sample("increments", "neg.txt", "1\n# c\n2\n-0.5\n1\n"), 1, "neg.txt:4: increment 3 is negative");
+  expect_one_line_error(sample("increments", "nan.txt", "1\nnan\n"), 1, "nan.txt:2:");
+  expect_one_line_error(sample("increments", "zero.txt", "0\n0\n0\n"), 1, "zero.txt:3: all relative positions are equal");
+  expect_one_line_error(sample("increments", "big.txt", "1e308\n1e308\n"), 1, "big.txt:2: increments overflow");
+  expect_one_line_error(sample("positions", "dec.txt", "0\n1\n\n0.5\n2\n"), 1,
+                        "dec.txt:4: relative position 3 decreases");
+  expect_one_line_error(sample("positions", "one.txt", "5\n"), 1, "one.txt: need at least 2 relative positions");
+  expect_one_line_error(sample("positions", "eq.txt", "2\n2\n"), 1, "eq.txt:2: all relative positions are equal");
+  expect_one_line_error(sample("positions", "two.txt", "0,1\n1,2\n"), 1, "two.txt:1: expected one number per line");
+  expect_one_line_error(sample("positions", "word.txt", "0\nfast\n"), 1, "word.txt:2:");
+  expect_one_line_error(sample("positions", "empty.txt", ""), 1, "empty.txt: no numbers");
+  expect_one_line_error(run({"sample", "--in", f8, "--rule", "positions", "--positions", path("missing.txt")}), 1,
+                        "missing.txt: cannot open");
+  // Usage: a file rule and its file go together; --count must agree with the file.
+  const std::string ok = write("ok.txt", "0\n1\n3\n");
+  expect_one_line_error(run({"sample", "--in", f8, "--rule", "positions"}), 2, "--rule positions and --positions FILE");
+  expect_one_line_error(run({"sample", "--in", f8, "--count", "3", "--increments", ok}), 2,
+                        "--rule increments and --increments FILE");
+  expect_one_line_error(run({"sample", "--in", f8, "--rule", "positions", "--positions", ok, "--count", "4"}), 2,
+                        "disagrees with");
+  expect_one_line_error(run({"sample", "--in", f8, "--count", "4", "--curv-measure", "dt"}), 2,
+                        "--curv-measure needs --rule curvature");
+  expect_one_line_error(run({"sample", "--in", f8, "--rule", "curvature"}), 2, "--count is required");
+  EXPECT_EQ(run({"sample", "--in", f8, "--rule", "positions", "--positions", ok, "--count", "3"}).status, 0);
+}
+
+TEST_F(Cli, CurvatureRuleRefusesAStraightLine) {
+  for (const std::string method : {"exact", "paper"})
+    expect_one_line_error(run({"sample", "--in", "-", "--rule", "curvature", "--count", "5", "--method", method},
+                              "0,0\n1,0.5\n3,1.5\n3.5,1.75\n"),
+                          1, "needs a path that bends");
+}

@@ -6,6 +6,7 @@
 
 #include "splinepace/error.hpp"
 #include "splinepace/io/csv.hpp"
+#include "splinepace/io/numbers.hpp"
 #include "splinepace/io/points.hpp"
 #include "splinepace/io/text.hpp"
 
@@ -112,4 +113,22 @@ TEST(Text, NumbersRoundTrip) {
   io::append_number(s, x);
   EXPECT_EQ(std::stod(s), x);
   EXPECT_EQ(io::quote_value(std::string(100, 'a')).size(), 40u + 5u);
+}
+
+TEST(NumberColumn, ReadsOneNumberPerLineWithLines) {
+  const auto c = io::parse_number_column("# increments\nd\n0.5\n\n1e-1 # small\n2\n", "d.txt");
+  EXPECT_EQ(c.values, (std::vector<double>{0.5, 0.1, 2}));
+  EXPECT_EQ(c.lines, (std::vector<std::size_t>{3, 5, 6}));
+  EXPECT_EQ(c.where(1), "d.txt:5");
+  EXPECT_EQ(c.where(9), "d.txt:6");
+}
+
+TEST(NumberColumn, NamesTheBadLine) {
+  EXPECT_THAT([] { io::parse_number_column("1\n2,3\n", "d.txt"); }, ThrowsMessage<Error>(HasSubstr("d.txt:2:")));
+  EXPECT_THAT([] { io::parse_number_column("1,2\n2,3\n", "d.txt"); },
+              ThrowsMessage<Error>(HasSubstr("d.txt:1: expected one number per line, got 2 columns")));
+  EXPECT_THAT([] { io::parse_number_column("1\nnan\n", "d.txt"); }, ThrowsMessage<Error>(HasSubstr("d.txt:2:")));
+  EXPECT_THAT([] { io::parse_number_column("1\nabc\n", "d.txt"); }, ThrowsMessage<Error>(HasSubstr("d.txt:2:")));
+  EXPECT_THAT([] { io::parse_number_column("# nothing\n\n", "d.txt"); },
+              ThrowsMessage<Error>(HasSubstr("d.txt: no numbers")));
 }

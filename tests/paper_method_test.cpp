@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "splinepace/curvature_rule.hpp"
+#include "splinepace/error.hpp"
 #include "splinepace/rules.hpp"
 #include "test_support.hpp"
 
@@ -132,4 +134,37 @@ TEST(PaperMethod, ExtrapolatesPastTheLastSegmentWithoutAnExtraPoint) {
   EXPECT_GT(res.stats.extrapolated, 0u);
   for (const auto& x : res.samples) EXPECT_TRUE(std::isfinite(x.point[0]) && std::isfinite(x.point[1]));
   EXPECT_EQ(res.samples.back().point, s.path_end_point());
+}
+
+TEST(PaperMethod, CurvatureRuleFigureFive) {
+  // paper-notes §3: by the curvature rule sample 21 is 7.5 off the crossing (paper) and
+  // 7.3 (exact); both to the 2 digits given, within 1 % of 7.5.
+  const Figure8 f;
+  const std::vector<double> u = curvature_positions_polyline(f.spline, 9, 41);
+  const PaperResult res = place_paper(f.table, u);
+  EXPECT_NEAR(norm(res.samples[20].point), 7.5, 0.075);
+  const std::vector<double> s = curvature_positions_exact(CurvatureIntegral<2>(f.table), 41);
+  const SegmentParam mid = f.table.param_at(s[20]);
+  EXPECT_NEAR(norm(f.spline.position(mid.segment, mid.t)), 7.3, 0.075);
+  EXPECT_EQ(res.samples.back().point, f.spline.path_end_point());
+}
+
+TEST(PaperMethod, IncrementsRuleFigureSix) {
+  // Fig. 6: 43 samples with increments |cos(pi i / 21)|; the motion nearly stops where the
+  // increments are smallest (i = 10, 11, 31, 32: |cos| ~ 0.075).
+  const Figure8 f;
+  std::vector<double> d;
+  for (int i = 1; i <= 42; ++i) d.push_back(std::fabs(std::cos(std::acos(-1.0) * i / 21.0)));
+  const std::vector<double> u = increments_positions(d);
+  const PaperResult res = place_paper(f.table, u);
+  ASSERT_EQ(res.samples.size(), 43u);
+  const double mean = f.table.path_length() / 42.0;
+  for (int i : {10, 11, 31, 32}) EXPECT_LT(res.samples[i].s - res.samples[i - 1].s, 0.2 * mean) << i;
+  for (int i : {1, 21, 42}) EXPECT_GT(res.samples[i].s - res.samples[i - 1].s, 0.8 * mean) << i;
+}
+
+TEST(PaperMethod, RejectsUnusablePositions) {
+  const Figure8 f;
+  EXPECT_THROW(place_paper(f.table, std::vector<double>{0, 2, 1}), Error);
+  EXPECT_THROW(place_paper(f.table, std::vector<double>{1, 1}), Error);
 }

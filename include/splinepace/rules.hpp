@@ -28,9 +28,18 @@ inline double uniform_target(std::size_t k, std::size_t count, double length) {
   return length * (static_cast<double>(k - 1) / static_cast<double>(count - 1));
 }
 
-/// The linear map L_k = L (u_k - u_1)/(u_M - u_1); the last target is exactly L.
-/// @throws Error (invalid_argument, item = index of the first bad value) unless the u are
+/// Positions from increments ([HN] Fig. 6): u_1 = 0, u_{k+1} = u_k + d_k, so M = d.size() + 1.
+/// The sum is compensated, so long runs of small increments do not drift.
+/// @throws Error (bad_rule_input, item = index of the increment) for an increment that is
+///         negative or not finite, or a sum that overflows; (invalid_argument) for no increments.
+std::vector<double> increments_positions(std::span<const double> increments);
+
+/// @throws Error (bad_rule_input, item = index of the first bad value) unless the u are
 ///         finite, non-decreasing and not all equal, and there are at least 2.
+void check_relative_positions(std::span<const double> relative);
+
+/// The linear map L_k = L (u_k - u_1)/(u_M - u_1); the last target is exactly L.
+/// @throws Error (bad_rule_input) as check_relative_positions.
 std::vector<double> map_to_targets(std::span<const double> relative, double length);
 
 }  // namespace splinepace

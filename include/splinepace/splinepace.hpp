@@ -3,6 +3,7 @@
 
 #include "splinepace/arc_length.hpp"
 #include "splinepace/cubic_spline.hpp"
+#include "splinepace/curvature_rule.hpp"
 #include "splinepace/error.hpp"
 #include "splinepace/implicit.hpp"
 #include "splinepace/measures.hpp"

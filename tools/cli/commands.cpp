@@ -5,9 +5,11 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
+#include "splinepace/io/numbers.hpp"
 #include "splinepace/io/points.hpp"
 #include "splinepace/io/samples.hpp"
 #include "splinepace/io/text.hpp"
@@ -160,6 +162,84 @@ int emit_samples(const SampleArgs& a, std::size_t count, Produce produce, Summar
   return 0;
 }
 
+/// What a rule needs before the spline is fitted: the sample count, and the file of a file
+/// rule (--increments, --positions) read and validated, its errors naming the line.
+struct RuleInput {
+  std::size_t count = 0;
+  std::optional<io::NumberColumn> file;
+  std::vector<double> relative;  // the file rule's positions u_k
+};
+
+[[noreturn]] void rethrow_located(const Error& e, const io::NumberColumn& file, std::size_t value_index) {
+  throw Error(e.code(), file.where(value_index) + ": " + e.what(), e.item());
+}
+
+RuleInput read_rule_input(const SampleArgs& a) {
+  const bool by_increments = a.rule == "increments", by_positions = a.rule == "positions";
+  if (by_increments != !a.increments.empty()) usage_error("--rule increments and --increments FILE go together");
+  if (by_positions != !a.positions.empty()) usage_error("--rule positions and --positions FILE go together");
+  if (a.rule != "curvature" && a.curv_measure != "length") usage_error("--curv-measure needs --rule curvature");
+  RuleInput in;
+  if (!by_increments && !by_positions) {
+    in.count = parse_count(a.count);
+    return in;
+  }
+  in.file = io::read_number_column(by_increments ? a.increments : a.positions);
+  const io::NumberColumn& f = *in.file;
+  if (by_increments) {
+    try {
+      in.relative = increments_positions(f.values);
+      check_relative_positions(in.relative);
+    } catch (const Error& e) {
+      if (!e.item()) throw Error(e.code(), f.source + ": " + e.what());
+      // Increment i gives position i + 1: an error at position j is the line of increment j - 1.
+      const bool on_position = std::string_view(e.what()).find("relative position") != std::string_view::npos;
+      rethrow_located(e, f, on_position ? *e.item() - 1 : *e.item());
+    }
+  } else {
+    in.relative = f.values;
+    try {
+      check_relative_positions(in.relative);
+    } catch (const Error& e) {
+      if (!e.item()) throw Error(e.code(), f.source + ": " + e.what());
+      rethrow_located(e, f, *e.item());
+    }
+  }
+  in.count = in.relative.size();
+  if (in.count > max_sample_count) usage_error(f.source + ": too many samples (at most 10^9)");
+  if (!a.count.empty() && parse_count(a.count) != in.count)
+    usage_error("--count " + a.count + " disagrees with " + f.source + ", which gives " + std::to_string(in.count) +
+                " samples; leave --count out");
+  return in;
+}
+
+CurvatureMeasure curvature_measure(const SampleArgs& a) {
+  return a.curv_measure == "dt" ? CurvatureMeasure::parameter : CurvatureMeasure::length;
+}
+
+/// The rule's relative positions u_1..u_M for the exact method (the curvature rule against
+/// the exact arc length). Uniform is streamed instead and never gets here.
+template <int D>
+std::vector<double> exact_relative_positions(const SampleArgs& a, const RuleInput& in, const ArcLengthTable<D>& table) {
+  if (a.rule == "curvature") return curvature_positions_exact(CurvatureIntegral<D>(table, curvature_measure(a)), in.count);
+  return in.relative;
+}
+
+/// The rule's relative positions for the paper's method (the curvature rule on the
+/// sample-method-1 axis, paper-notes §2 step 3).
+std::vector<double> paper_relative_positions(const SampleArgs& a, const RuleInput& in, const CubicSpline<2>& spline) {
+  if (a.rule == "uniform") return uniform_positions(in.count);
+  if (a.rule == "curvature") return curvature_positions_polyline(spline, a.m1, in.count, curvature_measure(a));
+  return in.relative;
+}
+
+/// The summary's description of the rule.
+nlohmann::json rule_summary(const SampleArgs& a, const RuleInput& in) {
+  nlohmann::json j{{"name", a.rule}};
+  if (a.rule == "curvature") j["measure"] = a.curv_measure;
+  if (in.file) j["file"] = in.file->source;
+  return j;
+}
 
 template <int D>
 nlohmann::json spline_summary(const io::PointData& data, const SplineArgs& a, const CubicSpline<D>& spline) {
@@ -172,7 +252,8 @@ nlohmann::json spline_summary(const io::PointData& data, const SplineArgs& a, co
 
 template <int D>
 int run_sample(const io::PointData& data, const SplineArgs& sa, const SampleArgs& a, Clock::time_point t_start) {
-  const std::size_t count = parse_count(a.count);
+  const RuleInput in = read_rule_input(a);
+  const std::size_t count = in.count;
   if (!a.summary_only) refuse_overwriting_input(sa.in, a.out);
   const double t_read = ms_since(t_start);
   auto t0 = Clock::now();
@@ -184,22 +265,32 @@ int run_sample(const io::PointData& data, const SplineArgs& sa, const SampleArgs
   const double length = table.path_length();
 
   t0 = Clock::now();
+  // Uniform targets are generated as they are placed (any count in constant memory); the
+  // other rules give their positions first.
+  const std::vector<double> targets =
+      a.rule == "uniform" ? std::vector<double>{} : map_to_targets(exact_relative_positions(a, in, table), length);
+  const double t_rule = ms_since(t0);
+  t0 = Clock::now();
   ExactPlacer<D> placer(table);
   double max_abs_error = 0.0;
   auto place = [&](std::size_t k) {
-    const Sample<D> s = placer.place(uniform_target(k, count, length));
+    const Sample<D> s = placer.place(targets.empty() ? uniform_target(k, count, length) : targets[k - 1]);
     max_abs_error = std::max(max_abs_error, std::fabs(s.s - s.target));
     return s;
   };
   auto summary = [&] {
     nlohmann::json j = spline_summary(data, sa, spline);
-    j["rule"] = a.rule;
+    j["rule"] = rule_summary(a, in);
     j["method"] = a.method;
     j["count"] = count;
     j["length"] = length;
     j["max_abs_s_error"] = max_abs_error;
     j["max_rel_step_error"] = max_abs_error / (length / static_cast<double>(count - 1));
-    j["timings_ms"] = {{"read", t_read}, {"fit", t_fit}, {"arc_length_table", t_table}, {"place", ms_since(t0)}};
+    j["timings_ms"] = {{"read", t_read},
+                       {"fit", t_fit},
+                       {"arc_length_table", t_table},
+                       {"rule", t_rule},
+                       {"place", ms_since(t0)}};
     return j;
   };
   return emit_samples<D>(a, count, place, summary);
@@ -208,8 +299,9 @@ int run_sample(const io::PointData& data, const SplineArgs& sa, const SampleArgs
 /// --method paper: the whole walk runs first (it is sequential and needs the end
 /// correction), then the samples are written.
 int run_sample_paper(const io::PointData& data, const SplineArgs& sa, const SampleArgs& a, Clock::time_point t_start) {
-  const std::size_t count = parse_count(a.count);
   require_planar(data, "the paper's method (its implicit form, eq. (2), needs 2D; use --method exact)");
+  const RuleInput in = read_rule_input(a);
+  const std::size_t count = in.count;
   if (!a.summary_only) refuse_overwriting_input(sa.in, a.out);
   const double t_read = ms_since(t_start);
   auto t0 = Clock::now();
@@ -227,12 +319,14 @@ int run_sample_paper(const io::PointData& data, const SplineArgs& sa, const Samp
                  : a.grad == "parametric"   ? Gradient::parametric
                                             : Gradient::implicit;
   t0 = Clock::now();
-  const std::vector<double> u = uniform_positions(count);
+  const std::vector<double> u = paper_relative_positions(a, in, spline);
   const PaperResult res = place_paper(table, u, opt);
   const double t_place = ms_since(t0);
+  // The accuracy is measured against the exact realization of the same positions u (for
+  // the curvature rule, those of the polyline axis: the placement error, not the rule's).
   const PaperAccuracy acc = paper_accuracy(table, u, res);
   nlohmann::json j = spline_summary(data, sa, spline);
-  j["rule"] = a.rule;
+  j["rule"] = rule_summary(a, in);
   j["method"] = "paper";
   j["count"] = count;
   j["length"] = table.path_length();
@@ -307,10 +401,19 @@ int run_implicit(const io::PointData& data, const SplineArgs& sa, const Implicit
 Commands::Commands(CLI::App& app) {
   sample_ = app.add_subcommand("sample", "place samples on the spline by a rule");
   add_spline_options(*sample_, spline_);
-  sample_->add_option("--rule", sample_args_.rule, "relative-position rule: uniform (constant speed)")
-      ->check(CLI::IsMember({"uniform"}));
-  sample_->add_option("--count", sample_args_.count, "number of samples M, first and last included (2..10^9)")
-      ->required();
+  sample_->add_option("--rule", sample_args_.rule,
+                      "relative-position rule: uniform (constant speed, default), curvature (equal integral of K, "
+                      "eq. 5, between samples), increments (--increments FILE), positions (--positions FILE)")
+      ->check(CLI::IsMember({"uniform", "curvature", "increments", "positions"}));
+  sample_->add_option("--count", sample_args_.count,
+                      "number of samples M, first and last included (2..10^9); file rules take it from the file");
+  sample_->add_option("--increments", sample_args_.increments,
+                      "increments d_1..d_{M-1}, one per line: u_1 = 0, u_{k+1} = u_k + d_k (M = lines + 1)");
+  sample_->add_option("--positions", sample_args_.positions, "relative positions u_1..u_M, one per line");
+  sample_->add_option("--curv-measure", sample_args_.curv_measure,
+                      "curvature rule: integrate K against length (default; the polyline axis for --method paper) "
+                      "or dt (the parameter)")
+      ->check(CLI::IsMember({"length", "dt"}));
   sample_->add_option("--method", sample_args_.method,
                       "realization: exact (to rounding, default) or paper (the paper's sample method 2, 2D)")
       ->check(CLI::IsMember({"exact", "paper"}));

@@ -22,6 +22,9 @@ struct SampleArgs {
   std::string format;
   std::string rule = "uniform";
   std::string count;
+  std::string increments;  // --rule increments: d_1..d_{M-1}, one per line
+  std::string positions;   // --rule positions: u_1..u_M, one per line
+  std::string curv_measure = "length";
   std::string method = "exact";
   bool summary_only = false;
   // The paper's method (paper-notes.md §5).
