@@ -41,6 +41,7 @@ add_library(splinepace
   src/implicit.cpp
   src/measures.cpp
   src/paper_method.cpp
+  src/path_integral.cpp
   src/placement.cpp
   src/rules.cpp)
 add_library(splinepace::splinepace ALIAS splinepace)

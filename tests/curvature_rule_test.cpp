@@ -70,7 +70,9 @@ TEST(CurvatureRule, ExactIntegralMatchesAnIndependentQuadrature) {
   const CubicSpline<2> spline = figure8_spline();
   const ArcLengthTable<2> table(spline);
   for (const CurvatureMeasure m : {CurvatureMeasure::length, CurvatureMeasure::parameter}) {
-    const CurvatureIntegral<2> c(table, m);
+    CurvatureOptions o;
+    o.measure = m;
+    const PathIntegral<2> c = curvature_integral(table, o);
     const SegmentParam end{spline.path_segment_count() - 1, spline.segments()[spline.path_segment_count() - 1].h};
     const Real ref_total = reference_integral(spline, end, m, 1e-17L);
     // The library integrates to 1e-14 of the total; the reference to about 1e-17.
@@ -83,9 +85,9 @@ TEST(CurvatureRule, ExactIntegralMatchesAnIndependentQuadrature) {
 TEST(CurvatureRule, ExactPositionsShareTheIntegralEqually) {
   const CubicSpline<2> spline = figure8_spline();
   const ArcLengthTable<2> table(spline);
-  const CurvatureIntegral<2> c(table);
+  const PathIntegral<2> c = curvature_integral(table);
   const std::size_t m = 41;
-  const std::vector<double> s = curvature_positions_exact(c, m);
+  const std::vector<double> s = curvature_positions_exact(table, m);
   ASSERT_EQ(s.size(), m);
   EXPECT_EQ(s.front(), 0.0);
   EXPECT_EQ(s.back(), table.path_length());
@@ -105,7 +107,7 @@ TEST(CurvatureRule, InverseRoundTrips) {
   const auto pts = test::to_vecs<3>(reference::random_walk(30, 3, 5));
   const CubicSpline<3> spline = fit_cubic_spline<3>(pts);
   const ArcLengthTable<3> table(spline);
-  const CurvatureIntegral<3> c(table);
+  const PathIntegral<3> c = curvature_integral(table);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> q(0.0, 1.0);
   for (int i = 0; i < 200; ++i) {
@@ -150,7 +152,7 @@ TEST(CurvatureRule, PolylineConvergesToExactAtSecondOrder) {
   // about 16 (allow 10 for the higher-order terms).
   const CubicSpline<2> spline = figure8_spline();
   const ArcLengthTable<2> table(spline);
-  const std::vector<double> exact = curvature_positions_exact(CurvatureIntegral<2>(table), 41);
+  const std::vector<double> exact = curvature_positions_exact(table, 41);
   double gap[2] = {0, 0};
   const std::size_t m1s[2] = {49, 199};
   for (int r = 0; r < 2; ++r) {
@@ -163,8 +165,8 @@ TEST(CurvatureRule, PolylineConvergesToExactAtSecondOrder) {
 
 TEST(CurvatureRule, ParameterMeasureIntegratesKdTau) {
   const CubicSpline<2> spline = figure8_spline();
-  const std::vector<double> u = curvature_positions_polyline(spline, 9, 41, CurvatureMeasure::parameter);
-  const std::vector<double> v = curvature_positions_polyline(spline, 9, 41, CurvatureMeasure::length);
+  const std::vector<double> u = curvature_positions_polyline(spline, 9, 41, {CurvatureQuantity::K, CurvatureMeasure::parameter});
+  const std::vector<double> v = curvature_positions_polyline(spline, 9, 41, {CurvatureQuantity::K, CurvatureMeasure::length});
   // Chord length makes |P'| close to 1, so the two readings are close but not equal.
   double diff = 0;
   for (std::size_t k = 0; k < u.size(); ++k) diff = std::max(diff, std::fabs(u[k] - v[k]));
@@ -183,7 +185,7 @@ TEST(CurvatureRule, SamplesCrowdWhereTheCurveBends) {
   }
   const CubicSpline<2> spline = fit_cubic_spline<2>(pts);
   const ArcLengthTable<2> table(spline);
-  const std::vector<double> s = curvature_positions_exact(CurvatureIntegral<2>(table), 21);
+  const std::vector<double> s = curvature_positions_exact(table, 21);
   const double straight = table.knot_lengths()[10];
   std::size_t in_bend = 0;
   for (double x : s) in_bend += x > straight - 1.0;
@@ -204,10 +206,10 @@ TEST(CurvatureRule, StraightLinesAreRefused) {
     EXPECT_THAT([&] { curvature_positions_polyline(spline, 9, 10); },
                 ThrowsMessage<Error>(HasSubstr("needs a path that bends")))
         << scale;
-    EXPECT_THAT([&] { CurvatureIntegral<2>{table}; }, ThrowsMessage<Error>(HasSubstr("needs a path that bends")))
+    EXPECT_THAT([&] { curvature_integral(table); }, ThrowsMessage<Error>(HasSubstr("needs a path that bends")))
         << scale;
     try {
-      CurvatureIntegral<2>{table, CurvatureMeasure::parameter};
+      curvature_integral(table, {CurvatureQuantity::kappa, CurvatureMeasure::parameter});
       ADD_FAILURE() << "accepted a straight line";
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ErrorCode::degenerate_geometry);
@@ -224,7 +226,7 @@ TEST(CurvatureRule, ABarelyBentPathIsAccepted) {
   }
   const CubicSpline<2> spline = fit_cubic_spline<2>(pts);
   const ArcLengthTable<2> table(spline);
-  EXPECT_NO_THROW(curvature_positions_exact(CurvatureIntegral<2>(table), 11));
+  EXPECT_NO_THROW(curvature_positions_exact(table, 11));
   EXPECT_NO_THROW(curvature_positions_polyline(spline, 9, 11));
 }
 
@@ -232,5 +234,5 @@ TEST(CurvatureRule, CountOutOfRange) {
   const CubicSpline<2> spline = figure8_spline();
   const ArcLengthTable<2> table(spline);
   EXPECT_THROW(curvature_positions_polyline(spline, 9, 1), Error);
-  EXPECT_THROW(curvature_positions_exact(CurvatureIntegral<2>(table), 1), Error);
+  EXPECT_THROW(curvature_positions_exact(table, 1), Error);
 }

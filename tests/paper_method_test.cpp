@@ -143,7 +143,7 @@ TEST(PaperMethod, CurvatureRuleFigureFive) {
   const std::vector<double> u = curvature_positions_polyline(f.spline, 9, 41);
   const PaperResult res = place_paper(f.table, u);
   EXPECT_NEAR(norm(res.samples[20].point), 7.5, 0.075);
-  const std::vector<double> s = curvature_positions_exact(CurvatureIntegral<2>(f.table), 41);
+  const std::vector<double> s = curvature_positions_exact(f.table, 41);
   const SegmentParam mid = f.table.param_at(s[20]);
   EXPECT_NEAR(norm(f.spline.position(mid.segment, mid.t)), 7.3, 0.075);
   EXPECT_EQ(res.samples.back().point, f.spline.path_end_point());

@@ -1,6 +1,7 @@
 // The curvature rule of [HN] §3-1: consecutive samples enclose equal amounts of K (eq. 5),
 // so samples crowd where the curve bends and spread where it is straight.
 //
+// The measure m is K or, as a variant, the true curvature |kappa|.
 // Sample k of M sits where the running integral of K reaches C_end (k - 1)/(M - 1) (M - 1
 // gaps, so the last sample is the path end: paper-notes §5.4). The relative position of a
 // sample is its distance along the length axis.
@@ -11,9 +12,8 @@
 //     polyline length Lambda (the Fig. 1 axis), inverted consistently with that rule (K
 //     linear within each interval, so the integral is quadratic there). Positions are
 //     values of Lambda.
-//   - CurvatureIntegral integrates K exactly (adaptive Gauss–Legendre on the arc-length
-//     panels) against the exact arc length s; curvature_positions_exact inverts it and
-//     returns exact arc lengths.
+//   - curvature_positions_exact integrates K exactly (path_integral.hpp) against the exact
+//     arc length s, inverts that and returns exact arc lengths.
 // CurvatureMeasure::parameter integrates K dtau instead of K ds: the reading of the paper's
 // step (a), "integrate in parameter space" (paper-notes §5.4); positions are still lengths.
 //
@@ -26,60 +26,49 @@
 
 #include "splinepace/arc_length.hpp"
 #include "splinepace/cubic_spline.hpp"
+#include "splinepace/path_integral.hpp"
 
 namespace splinepace {
 
-/// What K is integrated against.
+/// Which bending measure m is shared out.
+enum class CurvatureQuantity {
+  K,      ///< the paper's K = |P''| (eq. 5)
+  kappa,  ///< the true curvature magnitude |kappa|
+};
+
+/// What m is integrated against.
 enum class CurvatureMeasure {
-  length,     ///< K ds (or K dLambda on the polyline axis): the chosen reading
-  parameter,  ///< K dtau: the paper's step (a) read literally
+  length,     ///< m ds (or m dLambda on the polyline axis): the chosen reading
+  parameter,  ///< m dtau: the paper's step (a) read literally
+};
+
+struct CurvatureOptions {
+  CurvatureQuantity quantity = CurvatureQuantity::K;
+  CurvatureMeasure measure = CurvatureMeasure::length;
+  /// Density m / mean(m) + floor (mean over the measure in use), so straight runs are not
+  /// crossed in one jump; 0 is the paper's rule. On a straight path the floor alone
+  /// remains: constant speed.
+  double floor = 0.0;
 };
 
 /// The paper's curvature rule: positions Lambda_1 = 0 <= ... <= Lambda_M = polyline length
 /// on the sample-method-1 axis with m1 points per segment.
-/// @throws Error (degenerate_geometry) if the path does not bend; (invalid_argument) for a
-///         count or m1 out of range.
+/// @throws Error (degenerate_geometry) if the path does not bend and there is no floor;
+///         (invalid_argument) for a count, m1 or floor out of range.
 template <int D>
 std::vector<double> curvature_positions_polyline(const CubicSpline<D>& spline, std::size_t m1, std::size_t count,
-                                                 CurvatureMeasure measure = CurvatureMeasure::length);
+                                                 const CurvatureOptions& options = {});
 
-/// The running integral of K along the exact path P_1..P_n, and its inverse.
-/// Holds a pointer to the table: the table (and its spline) must outlive it.
+/// The running integral of the rule's density (m, or m / mean(m) + floor) along the exact
+/// path, against ds or dtau.
+/// @throws Error (degenerate_geometry) if the path does not bend and there is no floor.
 template <int D>
-class CurvatureIntegral {
- public:
-  /// @throws Error (degenerate_geometry) if the path does not bend or the integral is not finite.
-  explicit CurvatureIntegral(const ArcLengthTable<D>& table, CurvatureMeasure measure = CurvatureMeasure::length);
-
-  const ArcLengthTable<D>& table() const { return *table_; }
-  CurvatureMeasure measure() const { return measure_; }
-  /// The integral of K over the whole path.
-  double total() const { return piece_value_.back(); }
-  /// The integral of K from P_1 to (segment, t).
-  double value_at(SegmentParam at) const;
-  /// A point where the integral equals `value` in [0, total()] (the end of the path for
-  /// total()); where K vanishes over a stretch, any point of it.
-  /// @throws Error (invalid_argument) for a value outside that range or not finite.
-  SegmentParam param_at(double value) const;
-
- private:
-  double density(std::size_t segment, double t) const;
-  double integrate(std::size_t segment, double t0, double t1) const;
-  void add_piece(std::size_t segment, double t0, double t1, double whole, double tolerance, int depth);
-
-  const ArcLengthTable<D>* table_;
-  CurvatureMeasure measure_;
-  // Pieces on which the 8-point rule is accurate; piece p starts at (segment, t) and the
-  // integral up to its start is piece_value_[p] (one more entry: the total).
-  std::vector<std::size_t> piece_segment_;
-  std::vector<double> piece_t_;
-  std::vector<double> piece_end_t_;
-  std::vector<double> piece_value_;
-};
+PathIntegral<D> curvature_integral(const ArcLengthTable<D>& table, const CurvatureOptions& options = {});
 
 /// The curvature rule realized exactly: arc lengths s_1 = 0 <= ... <= s_M = path length.
-/// @throws Error (invalid_argument) for a count out of range.
+/// @throws Error as curvature_integral; (invalid_argument) for a count out of range.
 template <int D>
-std::vector<double> curvature_positions_exact(const CurvatureIntegral<D>& integral, std::size_t count);
+std::vector<double> curvature_positions_exact(const ArcLengthTable<D>& table, std::size_t count,
+                                              const CurvatureOptions& options = {});
 
 }  // namespace splinepace

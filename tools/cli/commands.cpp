@@ -213,15 +213,17 @@ RuleInput read_rule_input(const SampleArgs& a) {
   return in;
 }
 
-CurvatureMeasure curvature_measure(const SampleArgs& a) {
-  return a.curv_measure == "dt" ? CurvatureMeasure::parameter : CurvatureMeasure::length;
+CurvatureOptions curvature_options(const SampleArgs& a) {
+  CurvatureOptions o;
+  o.measure = a.curv_measure == "dt" ? CurvatureMeasure::parameter : CurvatureMeasure::length;
+  return o;
 }
 
 /// The rule's relative positions u_1..u_M for the exact method (the curvature rule against
 /// the exact arc length). Uniform is streamed instead and never gets here.
 template <int D>
 std::vector<double> exact_relative_positions(const SampleArgs& a, const RuleInput& in, const ArcLengthTable<D>& table) {
-  if (a.rule == "curvature") return curvature_positions_exact(CurvatureIntegral<D>(table, curvature_measure(a)), in.count);
+  if (a.rule == "curvature") return curvature_positions_exact(table, in.count, curvature_options(a));
   return in.relative;
 }
 
@@ -229,7 +231,7 @@ std::vector<double> exact_relative_positions(const SampleArgs& a, const RuleInpu
 /// sample-method-1 axis, paper-notes §2 step 3).
 std::vector<double> paper_relative_positions(const SampleArgs& a, const RuleInput& in, const CubicSpline<2>& spline) {
   if (a.rule == "uniform") return uniform_positions(in.count);
-  if (a.rule == "curvature") return curvature_positions_polyline(spline, a.m1, in.count, curvature_measure(a));
+  if (a.rule == "curvature") return curvature_positions_polyline(spline, a.m1, in.count, curvature_options(a));
   return in.relative;
 }
 
