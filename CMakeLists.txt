@@ -37,9 +37,11 @@ endif()
 add_library(splinepace
   src/arc_length.cpp
   src/cubic_spline.cpp
+  src/easing.cpp
   src/curvature_rule.cpp
   src/implicit.cpp
   src/measures.cpp
+  src/motion.cpp
   src/paper_method.cpp
   src/path_integral.cpp
   src/placement.cpp
@@ -69,12 +71,25 @@ target_include_directories(splinepace_io PUBLIC
 target_link_libraries(splinepace_io PUBLIC splinepace nlohmann_json::nlohmann_json
                                     PRIVATE $<BUILD_INTERFACE:splinepace_warnings>)
 
+# ---- expressions (muParser): the speed and increments expressions of the rules ----------------
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+add_library(splinepace_expr
+  expr/src/expression.cpp
+  expr/src/speed_expression.cpp)
+add_library(splinepace::expr ALIAS splinepace_expr)
+target_include_directories(splinepace_expr PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/expr/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(splinepace_expr PUBLIC splinepace splinepace_io
+                                      PRIVATE PkgConfig::MUPARSER $<BUILD_INTERFACE:splinepace_warnings>)
+
 # ---- command line ---------------------------------------------------------------------------
 if(SPLINEPACE_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   add_executable(splinepace_cli tools/cli/main.cpp tools/cli/commands.cpp)
   set_target_properties(splinepace_cli PROPERTIES OUTPUT_NAME splinepace)
-  target_link_libraries(splinepace_cli PRIVATE splinepace_io CLI11::CLI11 splinepace_warnings)
+  target_link_libraries(splinepace_cli PRIVATE splinepace_io splinepace_expr CLI11::CLI11 splinepace_warnings)
 endif()
 
 if(SPLINEPACE_BUILD_TESTS)

@@ -1,5 +1,6 @@
 #include "splinepace/io/samples.hpp"
 
+#include <array>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -11,15 +12,16 @@ namespace {
 constexpr std::size_t kChunk = 1 << 20;
 
 template <int D>
-constexpr const char* column_names() {
-  return D == 2 ? "k,segment,t,tau,x,y,s,L\n" : "k,segment,t,tau,x,y,z,s,L\n";
-}
-
-template <int D>
-void check_finite(std::size_t k, const Sample<D>& s) {
-  bool ok = std::isfinite(s.t) && std::isfinite(s.tau) && std::isfinite(s.s) && std::isfinite(s.target);
-  for (std::size_t c = 0; c < D; ++c) ok = ok && std::isfinite(s.point[c]);
-  if (!ok) throw Error(ErrorCode::computation_failed, "sample " + std::to_string(k) + " is not finite");
+std::vector<std::string> column_names(SampleColumns c) {
+  std::vector<std::string> n{"k", "segment", "t", "tau", "x", "y"};
+  if (D == 3) n.push_back("z");
+  n.insert(n.end(), {"s", "L"});
+  if (c.lap) n.push_back("lap");
+  if (c.kinematics) {
+    n.insert(n.end(), {"time", "speed", "accel", "vx", "vy"});
+    if (D == 3) n.push_back("vz");
+  }
+  return n;
 }
 
 }  // namespace
@@ -29,52 +31,59 @@ OutputFormat format_for_path(const std::string& path) {
 }
 
 template <int D>
-SampleWriter<D>::SampleWriter(OutputFile& out, OutputFormat format) : out_(out), format_(format) {
+SampleWriter<D>::SampleWriter(OutputFile& out, OutputFormat format, SampleColumns columns)
+    : out_(out), format_(format), columns_(columns) {
   buffer_.reserve(kChunk + 4096);
-  buffer_ += format_ == OutputFormat::csv ? column_names<D>() : "{\"samples\": [\n";
+  const std::vector<std::string> names = column_names<D>(columns);
+  if (format_ == OutputFormat::csv) {
+    for (std::size_t i = 0; i < names.size(); ++i) buffer_ += (i ? "," : "") + names[i];
+    buffer_ += '\n';
+  } else {
+    buffer_ += "{\"samples\": [\n";
+  }
+  for (std::size_t i = 0; i < names.size(); ++i) names_.push_back((i ? ", \"" : "{\"") + names[i] + "\": ");
 }
 
 template <int D>
-void SampleWriter<D>::write(std::size_t k, const Sample<D>& s) {
-  check_finite(k, s);
-  if (format_ == OutputFormat::csv) {
-    append_number(buffer_, k);
-    buffer_ += ',';
-    append_number(buffer_, s.segment + 1);
-    for (double v : {s.t, s.tau}) {
-      buffer_ += ',';
-      append_number(buffer_, v);
-    }
-    for (std::size_t c = 0; c < D; ++c) {
-      buffer_ += ',';
-      append_number(buffer_, s.point[c]);
-    }
-    buffer_ += ',';
-    append_number(buffer_, s.s);
-    buffer_ += ',';
-    append_number(buffer_, s.target);
-    buffer_ += '\n';
-  } else {
-    static constexpr const char* axis[] = {"\"x\": ", "\"y\": ", "\"z\": "};
-    buffer_ += first_ ? "  {\"k\": " : ",\n  {\"k\": ";
-    append_number(buffer_, k);
-    buffer_ += ", \"segment\": ";
-    append_number(buffer_, s.segment + 1);
-    buffer_ += ", \"t\": ";
-    append_number(buffer_, s.t);
-    buffer_ += ", \"tau\": ";
-    append_number(buffer_, s.tau);
-    for (std::size_t c = 0; c < D; ++c) {
-      buffer_ += ", ";
-      buffer_ += axis[c];
-      append_number(buffer_, s.point[c]);
-    }
-    buffer_ += ", \"s\": ";
-    append_number(buffer_, s.s);
-    buffer_ += ", \"L\": ";
-    append_number(buffer_, s.target);
-    buffer_ += '}';
+void SampleWriter<D>::write(std::size_t k, const Sample<D>& s, const SampleExtras<D>& x) {
+  // The row's values in column order; the integer columns (k, segment, lap) are marked.
+  std::array<double, 17> v;
+  std::array<bool, 17> whole{};
+  std::size_t n = 0;
+  const auto add = [&](double value, bool integer = false) {
+    whole[n] = integer;
+    v[n++] = value;
+  };
+  add(static_cast<double>(k), true);
+  add(static_cast<double>(s.segment + 1), true);
+  add(s.t);
+  add(s.tau);
+  for (std::size_t c = 0; c < D; ++c) add(s.point[c]);
+  add(s.s);
+  add(s.target);
+  if (columns_.lap) add(static_cast<double>(x.lap), true);
+  if (columns_.kinematics) {
+    add(x.time);
+    add(x.speed);
+    add(x.accel);
+    for (std::size_t c = 0; c < D; ++c) add(x.velocity[c]);
   }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i]))
+      throw Error(ErrorCode::computation_failed, "sample " + std::to_string(k) + ": " +
+                                                     names_[i].substr(names_[i].find('"') + 1, names_[i].rfind('"') - names_[i].find('"') - 1) +
+                                                     " is not finite");
+  if (format_ == OutputFormat::json) buffer_ += first_ ? "  " : ",\n  ";
+  for (std::size_t i = 0; i < n; ++i) {
+    if (format_ == OutputFormat::csv) {
+      if (i) buffer_ += ',';
+    } else {
+      buffer_ += names_[i];
+    }
+    if (whole[i]) append_number(buffer_, static_cast<std::size_t>(v[i]));
+    else append_number(buffer_, v[i]);
+  }
+  buffer_ += format_ == OutputFormat::csv ? "\n" : "}";
   first_ = false;
   flush_if_full();
 }

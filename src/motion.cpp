@@ -1,0 +1,139 @@
+#include "splinepace/motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "splinepace/error.hpp"
+#include "splinepace/measures.hpp"
+#include "splinepace/path_integral.hpp"
+#include "splinepace/rules.hpp"
+
+namespace splinepace {
+namespace {
+
+double theta_of(std::size_t k, std::size_t count) {
+  return static_cast<double>(k) / static_cast<double>(count - 1);
+}
+
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+}  // namespace
+
+bool Motion::forward_over_path() const {
+  if (fraction.empty() || fraction.front() != 0.0 || fraction.back() != 1.0) return false;
+  for (std::size_t k = 1; k < fraction.size(); ++k)
+    if (fraction[k] < fraction[k - 1]) return false;
+  return true;
+}
+
+Motion motion_from_positions(std::span<const double> relative) {
+  Motion m;
+  m.fraction = map_to_targets(relative, 1.0);
+  return m;
+}
+
+Motion uniform_motion(std::size_t count) {
+  check_sample_count(count);
+  Motion m;
+  m.fraction.resize(count);
+  for (std::size_t k = 0; k < count; ++k) m.fraction[k] = theta_of(k, count);
+  m.rate.assign(count, 1.0);
+  m.rate2.assign(count, 0.0);
+  return m;
+}
+
+Motion accel_motion(std::size_t count, double v0, double v1) {
+  check_sample_count(count);
+  if (!(v0 >= 0.0 && v1 >= 0.0 && std::isfinite(v0) && std::isfinite(v1)))
+    throw Error(ErrorCode::invalid_argument, "accel: the speeds v0 and v1 must be finite and >= 0");
+  if (v0 == 0.0 && v1 == 0.0) throw Error(ErrorCode::invalid_argument, "accel: v0 and v1 are both 0; nothing moves");
+  // u(theta) = v0 theta + (v1 - v0) theta^2 / 2, normalized by u(1) = (v0 + v1) / 2.
+  const double end = 0.5 * (v0 + v1);
+  Motion m;
+  m.fraction.resize(count);
+  m.rate.resize(count);
+  m.rate2.assign(count, (v1 - v0) / end);
+  for (std::size_t k = 0; k < count; ++k) {
+    const double th = theta_of(k, count);
+    m.fraction[k] = (v0 * th + 0.5 * (v1 - v0) * th * th) / end;
+    m.rate[k] = (v0 + (v1 - v0) * th) / end;
+  }
+  m.fraction.back() = 1.0;
+  return m;
+}
+
+Motion ease_motion(std::size_t count, const Easing& easing) {
+  check_sample_count(count);
+  Motion m;
+  m.fraction.resize(count);
+  m.rate.resize(count);
+  m.rate2.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const double th = theta_of(k, count);
+    m.fraction[k] = easing(th);
+    m.rate[k] = easing.slope(th);
+    m.rate2[k] = easing.slope_rate(th);
+  }
+  return m;
+}
+
+template <int D>
+PathPoint<D> path_point(const ArcLengthTable<D>& table, SegmentParam at) {
+  const CubicSpline<D>& spline = table.spline();
+  const double s = table.length_at(at);
+  return {at, spline.position(at.segment, at.t), s, s / table.path_length(), practical_curvature(spline, at),
+          curvature(spline, at)};
+}
+
+template <int D>
+Motion speed_motion(const ArcLengthTable<D>& table, std::size_t count, const SpeedFunction<D>& speed) {
+  check_sample_count(count);
+  const CubicSpline<D>& spline = table.spline();
+  const auto checked = [&](SegmentParam at) {
+    const PathPoint<D> p = path_point(table, at);
+    const double v = speed(p);
+    if (!(v > 0.0 && std::isfinite(v)))
+      throw Error(ErrorCode::bad_rule_input, "the speed is " + (std::isnan(v) ? std::string("NaN") : number(v)) +
+                                                 " at arc length " + number(p.s) + " (fraction " +
+                                                 number(p.s_fraction) + "); it must be finite and > 0 everywhere");
+    return v;
+  };
+  // Scan in path order first, so that an error names the first place where v goes bad.
+  for (std::size_t i = 0; i < spline.path_segment_count(); ++i)
+    for (int j = 0; j <= 16; ++j) checked({i, spline.segments()[i].h * j / 16.0});
+  const auto segments = spline.segments();
+  const PathIntegral<D> time(table, [&](std::size_t i, double t) {
+    return norm(segments[i].first_derivative(t)) / checked({i, t});
+  });
+  const double length = table.path_length(), total = time.total();
+  Motion m;
+  m.fraction = equal_share_lengths(time, count);
+  m.rate.resize(count);
+  m.rate2.resize(count);
+  const double delta = 1e-6 * length;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double s = m.fraction[k];
+    const double v = checked(table.param_at(s));
+    // theta = time / total, so ds/dtheta = v total and d2s/dtheta2 = total^2 v dv/ds (dv/ds
+    // by a central difference, one-sided at the ends).
+    const double a = std::max(0.0, s - delta), b = std::min(length, s + delta);
+    const double dv = (checked(table.param_at(b)) - checked(table.param_at(a))) / (b - a);
+    m.fraction[k] = s / length;
+    m.rate[k] = v * total / length;
+    m.rate2[k] = total * total * v * dv / length;
+  }
+  m.fraction.back() = 1.0;
+  return m;
+}
+
+template PathPoint<2> path_point<2>(const ArcLengthTable<2>&, SegmentParam);
+template PathPoint<3> path_point<3>(const ArcLengthTable<3>&, SegmentParam);
+template Motion speed_motion<2>(const ArcLengthTable<2>&, std::size_t, const SpeedFunction<2>&);
+template Motion speed_motion<3>(const ArcLengthTable<3>&, std::size_t, const SpeedFunction<3>&);
+
+}  // namespace splinepace
