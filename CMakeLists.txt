@@ -87,7 +87,7 @@ target_link_libraries(splinepace_expr PUBLIC splinepace splinepace_io
 # ---- command line ---------------------------------------------------------------------------
 if(SPLINEPACE_BUILD_CLI)
   find_package(CLI11 REQUIRED)
-  add_executable(splinepace_cli tools/cli/main.cpp tools/cli/commands.cpp)
+  add_executable(splinepace_cli tools/cli/main.cpp tools/cli/commands.cpp tools/cli/common.cpp tools/cli/sample.cpp)
   set_target_properties(splinepace_cli PROPERTIES OUTPUT_NAME splinepace)
   target_link_libraries(splinepace_cli PRIVATE splinepace_io splinepace_expr CLI11::CLI11 splinepace_warnings)
 endif()

@@ -433,11 +433,11 @@ TEST_F(Cli, BadRuleFilesNameTheLine) {
                         "missing.txt: cannot open");
   // Usage: a file rule and its file go together; --count must agree with the file.
   const std::string ok = write("ok.txt", "0\n1\n3\n");
-  expect_one_line_error(run({"sample", "--in", f8, "--rule", "positions"}), 2, "--rule positions and --positions FILE");
+  expect_one_line_error(run({"sample", "--in", f8, "--rule", "positions"}), 2, "--rule positions needs --positions FILE");
   expect_one_line_error(run({"sample", "--in", f8, "--count", "3", "--increments", ok}), 2,
-                        "--rule increments and --increments FILE");
+                        "--increments needs --rule increments");
   expect_one_line_error(run({"sample", "--in", f8, "--rule", "positions", "--positions", ok, "--count", "4"}), 2,
-                        "disagrees with");
+                        "--count 4 gives 4 samples but");
   expect_one_line_error(run({"sample", "--in", f8, "--count", "4", "--curv-measure", "dt"}), 2,
                         "--curv-measure needs --rule curvature");
   expect_one_line_error(run({"sample", "--in", f8, "--rule", "curvature"}), 2, "--count is required");

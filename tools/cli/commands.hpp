@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstddef>
+#include <optional>
 #include <string>
 
 namespace splinepace::cli {
@@ -22,11 +23,23 @@ struct SampleArgs {
   std::string format;
   std::string rule = "uniform";
   std::string count;
-  std::string increments;  // --rule increments: d_1..d_{M-1}, one per line
-  std::string positions;   // --rule positions: u_1..u_M, one per line
-  std::string curv_measure = "length";
   std::string method = "exact";
   bool summary_only = false;
+  // Rule parameters.
+  std::string increments;       // increments: d_1..d_{M-1}, one per line
+  std::string increments_expr;  // increments: d_i as an expression in i
+  std::string positions;        // positions: u_1..u_M, one per line
+  std::optional<double> v0, v1; // accel
+  std::string ease;             // ease: a CSS easing function
+  std::string speed_expr;       // speed: v as an expression
+  std::string features;         // speed: a CSV of features along the path
+  std::string curv_measure;     // curvature: length (default) | dt
+  std::string measure;          // curvature: K (default) | kappa
+  std::optional<double> floor;  // curvature: density m / mean(m) + floor
+  std::string axis;             // curvature: polyline | exact (default per method)
+  // Time axis and loops.
+  std::optional<double> duration, fps;
+  std::optional<std::size_t> laps;
   // The paper's method (paper-notes.md §5).
   std::size_t m1 = 9;
   std::string length = "poly";

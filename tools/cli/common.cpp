@@ -1,0 +1,152 @@
+#include "common.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <map>
+
+#include "splinepace/io/text.hpp"
+
+namespace splinepace::cli {
+namespace {
+
+const std::map<std::string, Parameterization> kParams{
+    {"chord", Parameterization::chord}, {"centripetal", Parameterization::centripetal},
+    {"uniform", Parameterization::uniform}};
+const std::map<std::string, EndCondition> kEnds{{"natural", EndCondition::natural},
+                                               {"clamped", EndCondition::clamped},
+                                               {"periodic", EndCondition::periodic},
+                                               {"not-a-knot", EndCondition::not_a_knot}};
+const std::map<std::string, ExtraPoint> kExtras{
+    {"none", ExtraPoint::none}, {"last", ExtraPoint::last}, {"reflect", ExtraPoint::reflect}};
+
+template <class Map>
+std::vector<std::string> keys(const Map& m) {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : m) out.push_back(k);
+  return out;
+}
+
+template <int D>
+Vec<D> parse_vector(const std::string& text, const char* option) {
+  Vec<D> v;
+  std::size_t n = 0, start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string_view field(text.data() + start, (comma == std::string::npos ? text.size() : comma) - start);
+    double x = 0;
+    const auto r = std::from_chars(field.data(), field.data() + field.size(), x);
+    if (field.empty() || r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(x))
+      usage_error(std::string(option) + " " + io::quote_value(text) + ": " + io::quote_value(field) + " is not a finite number");
+    if (n == D)
+      usage_error(std::string(option) + " " + io::quote_value(text) + ": expected " + std::to_string(D) +
+                  " comma-separated numbers for " + std::to_string(D) + "D data");
+    v[n++] = x;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (n != D)
+    usage_error(std::string(option) + " " + io::quote_value(text) + ": expected " + std::to_string(D) +
+                " comma-separated numbers for " + std::to_string(D) + "D data");
+  return v;
+}
+
+template <int D>
+FitOptions<D> fit_options(const SplineArgs& a) {
+  FitOptions<D> opt;
+  opt.parameterization = kParams.at(a.param);
+  opt.end = kEnds.at(a.end);
+  opt.extra = kExtras.at(a.extra);
+  if (!a.start_tangent.empty()) opt.start_tangent = parse_vector<D>(a.start_tangent, "--start-tangent");
+  if (!a.end_tangent.empty()) opt.end_tangent = parse_vector<D>(a.end_tangent, "--end-tangent");
+  if (opt.end == EndCondition::clamped && (!opt.start_tangent || !opt.end_tangent))
+    usage_error("--end clamped needs --start-tangent X,Y[,Z] and --end-tangent X,Y[,Z]");
+  if (opt.end != EndCondition::clamped && (opt.start_tangent || opt.end_tangent))
+    usage_error("--start-tangent and --end-tangent need --end clamped");
+  return opt;
+}
+
+/// Adds the file and line of the offending point to a library error.
+[[noreturn]] void rethrow_located(const Error& e, const io::PointData& data) {
+  if (e.code() == ErrorCode::invalid_argument) throw e;
+  throw Error(e.code(), (e.item() ? data.where(*e.item()) : data.source) + ": " + e.what(), e.item());
+}
+
+}  // namespace
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+void usage_error(const std::string& what) { throw Error(ErrorCode::invalid_argument, what); }
+
+void add_spline_options(CLI::App& cmd, SplineArgs& a) {
+  cmd.add_option("--in", a.in, "input points: CSV (x,y[,z]) or JSON {\"points\": [...]}; - for stdin")->required();
+  cmd.add_option("--param", a.param, "parameterization: chord (default, the paper's), centripetal, uniform")
+      ->check(CLI::IsMember(keys(kParams)));
+  cmd.add_option("--end", a.end, "end condition: natural (default), clamped, periodic, not-a-knot")
+      ->check(CLI::IsMember(keys(kEnds)));
+  cmd.add_option("--extra", a.extra,
+                 "the paper's additional point: none (default), last (the last input row), reflect (2 P_n - P_n-1)")
+      ->check(CLI::IsMember(keys(kExtras)));
+  cmd.add_option("--start-tangent", a.start_tangent, "clamped start tangent dP/dtau as X,Y[,Z]");
+  cmd.add_option("--end-tangent", a.end_tangent, "clamped end tangent dP/dtau as X,Y[,Z]");
+}
+
+template <int D>
+CubicSpline<D> fit_from(const io::PointData& data, const SplineArgs& a) {
+  const FitOptions<D> opt = fit_options<D>(a);
+  const std::vector<Vec<D>> pts = data.points<D>();
+  try {
+    return fit_cubic_spline<D>(pts, opt);
+  } catch (const Error& e) {
+    rethrow_located(e, data);
+  }
+}
+
+std::size_t parse_count(const std::string& text) {
+  if (text.empty()) usage_error("--count is required");
+  double v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v) || v != std::floor(v))
+    usage_error("--count " + io::quote_value(text) + " is not a whole number");
+  if (v < 2) usage_error("--count " + text + ": need at least 2 samples (the first and the last)");
+  if (v > static_cast<double>(max_sample_count))
+    usage_error("--count " + text + " is absurdly large (at most 10^9)");
+  return static_cast<std::size_t>(v);
+}
+
+io::OutputFormat output_format(const std::string& out, const std::string& format) {
+  if (format.empty()) return io::format_for_path(out);
+  return format == "json" ? io::OutputFormat::json : io::OutputFormat::csv;
+}
+
+void refuse_overwriting_input(const std::string& in, const std::string& out) {
+  if (io::same_file(in, out)) usage_error("--out " + out + " is the input file; refusing to overwrite it");
+}
+
+void require_planar(const io::PointData& data, const std::string& what) {
+  if (data.dimension != 2)
+    usage_error(data.source + ": " + what + " is defined for planar curves only; this input is 3D");
+}
+
+void write_json(const std::string& path, const nlohmann::json& doc) {
+  io::OutputFile out(path);
+  out.write(doc.dump(2) + "\n");
+  out.commit();
+}
+
+template <int D>
+nlohmann::json spline_summary(const io::PointData& data, const SplineArgs& a, const CubicSpline<D>& spline) {
+  return {{"input", data.source},       {"dimension", D},
+          {"points", data.size()},       {"segments", spline.path_segment_count()},
+          {"closed", spline.closed()},   {"param", a.param},
+          {"end", a.end},                {"extra", a.extra},
+          {"tau_end", spline.path_end()}};
+}
+
+template CubicSpline<2> fit_from<2>(const io::PointData&, const SplineArgs&);
+template CubicSpline<3> fit_from<3>(const io::PointData&, const SplineArgs&);
+template nlohmann::json spline_summary<2>(const io::PointData&, const SplineArgs&, const CubicSpline<2>&);
+template nlohmann::json spline_summary<3>(const io::PointData&, const SplineArgs&, const CubicSpline<3>&);
+
+}  // namespace splinepace::cli
