@@ -18,9 +18,14 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 class Reader {
  public:
   explicit Reader(std::string_view text) : text_(text) {}
-  [[noreturn]] void fail(const std::string& what) const {
+  [[noreturn]] void fail(const std::string& what) const { fail_at(pos_, what); }
+  [[noreturn]] void fail_at(std::size_t pos, const std::string& what) const {
     throw Error(ErrorCode::invalid_argument, "easing '" + std::string(text_) + "': " + what + " at position " +
-                                                 std::to_string(pos_ + 1));
+                                                 std::to_string(pos + 1));
+  }
+  std::size_t here() {
+    skip_space();
+    return pos_;
   }
   void skip_space() {
     while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
@@ -94,6 +99,7 @@ Easing Easing::cubic_bezier(double x1, double y1, double x2, double y2) {
 
 Easing Easing::parse(std::string_view text) {
   Reader in(text);
+  const std::size_t name_at = in.here();
   const std::string name = in.word();
   Easing e;
   const auto keyword = [&](double x1, double y1, double x2, double y2) {
@@ -129,11 +135,12 @@ Easing Easing::parse(std::string_view text) {
     if (!(n >= 1.0 && n == std::floor(n) && n <= 1e9)) in.fail("the number of steps must be a whole number >= 1");
     std::string position = "jump-end";
     if (in.accept(',')) {
+      const std::size_t at = in.here();
       position = in.word();
       if (position == "start") position = "jump-start";
       if (position == "end") position = "jump-end";
       if (position != "jump-start" && position != "jump-end" && position != "jump-none" && position != "jump-both")
-        in.fail("expected jump-start, jump-end, jump-none, jump-both, start or end");
+        in.fail_at(at, "expected jump-start, jump-end, jump-none, jump-both, start or end");
     }
     in.expect(')');
     e.kind_ = Kind::steps;
@@ -196,7 +203,7 @@ Easing Easing::parse(std::string_view text) {
     e.out_ = out;
     e.kind_ = Kind::points;
   } else {
-    in.fail("unknown easing function '" + name + "'");
+    in.fail_at(name_at, "unknown easing function '" + name + "'");
   }
   if (!in.at_end()) in.fail("unexpected text after the easing function");
   e.text_ = std::string(text);

@@ -5,6 +5,9 @@ add_executable(splinepace_tests
   arc_length_test.cpp
   cubic_spline_test.cpp
   curvature_rule_test.cpp
+  easing_test.cpp
+  expr_test.cpp
+  motion_test.cpp
   implicit_test.cpp
   io_test.cpp
   measures_test.cpp
@@ -12,7 +15,7 @@ add_executable(splinepace_tests
   placement_test.cpp
   rules_test.cpp
   vec_test.cpp)
-target_link_libraries(splinepace_tests PRIVATE splinepace splinepace_io GTest::gtest GTest::gmock GTest::gtest_main
+target_link_libraries(splinepace_tests PRIVATE splinepace splinepace_io splinepace_expr GTest::gtest GTest::gmock GTest::gtest_main
                                                splinepace_warnings)
 target_compile_definitions(splinepace_tests PRIVATE SPLINEPACE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(splinepace_tests DISCOVERY_TIMEOUT 60)

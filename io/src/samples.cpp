@@ -52,7 +52,7 @@ void SampleWriter<D>::write(std::size_t k, const Sample<D>& s, const SampleExtra
   std::size_t n = 0;
   const auto add = [&](double value, bool integer = false) {
     whole[n] = integer;
-    v[n++] = value;
+    v[n++] = value + 0.0;  // -0 (a zero speed times a tangent) is written as 0
   };
   add(static_cast<double>(k), true);
   add(static_cast<double>(s.segment + 1), true);
@@ -61,7 +61,7 @@ void SampleWriter<D>::write(std::size_t k, const Sample<D>& s, const SampleExtra
   for (std::size_t c = 0; c < D; ++c) add(s.point[c]);
   add(s.s);
   add(s.target);
-  if (columns_.lap) add(static_cast<double>(x.lap), true);
+  if (columns_.lap) add(static_cast<double>(x.lap), true);  // |lap| < 2^53: exact
   if (columns_.kinematics) {
     add(x.time);
     add(x.speed);
@@ -80,7 +80,8 @@ void SampleWriter<D>::write(std::size_t k, const Sample<D>& s, const SampleExtra
     } else {
       buffer_ += names_[i];
     }
-    if (whole[i]) append_number(buffer_, static_cast<std::size_t>(v[i]));
+    if (whole[i] && v[i] < 0.0) buffer_ += '-', append_number(buffer_, static_cast<std::size_t>(-v[i]));
+    else if (whole[i]) append_number(buffer_, static_cast<std::size_t>(v[i]));
     else append_number(buffer_, v[i]);
   }
   buffer_ += format_ == OutputFormat::csv ? "\n" : "}";

@@ -183,7 +183,7 @@ nlohmann::json rule_summary(const SampleArgs& a, const RulePlan& plan) {
 struct Placement {
   double travelled;  // cumulative target
   double within;     // target within the path, in [0, L]
-  std::size_t lap;   // from 1
+  long long lap;     // from 1; 0 or less before the start (a back easing on a closed path)
 };
 
 Placement locate_target(double fraction, std::size_t k, std::size_t count, std::size_t laps, double length,
@@ -205,7 +205,7 @@ Placement locate_target(double fraction, std::size_t k, std::size_t count, std::
   double within = (q - lap) * length;
   if (k + 1 == count && lap >= 1.0 && within == 0.0) lap -= 1.0, within = length;  // the end of the last lap
   within = std::clamp(within, 0.0, length);
-  return {travelled, within, static_cast<std::size_t>(std::max(0.0, lap)) + 1};
+  return {travelled, within, static_cast<long long>(lap) + 1};
 }
 
 template <int D>
@@ -294,7 +294,7 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
     s = placer.place(p.within);
     max_abs_error = std::max(max_abs_error, std::fabs(s.s - s.target));
     x.lap = p.lap;
-    if (plan.laps > 1 || p.lap != 1) {  // distances travelled, cumulative over laps
+    if (p.travelled != p.within) {  // distances travelled, cumulative over laps (or before the start)
       s.s += p.travelled - p.within;
       s.target = p.travelled;
     }

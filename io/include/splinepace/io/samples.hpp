@@ -28,7 +28,7 @@ struct SampleColumns {
 /// The optional values of one row.
 template <int D>
 struct SampleExtras {
-  std::size_t lap = 1;
+  long long lap = 1;  ///< laps from 1 (0 or less when a back easing runs before the start)
   double time = 0, speed = 0, accel = 0;
   Vec<D> velocity{};
 };
