@@ -67,17 +67,17 @@ Motion accel_motion(std::size_t count, double v0, double v1) {
   return m;
 }
 
-Motion ease_motion(std::size_t count, const Easing& easing) {
+Motion ease_motion(std::size_t count, const Easing& easing, bool rates) {
   check_sample_count(count);
   Motion m;
   m.fraction.resize(count);
+  for (std::size_t k = 0; k < count; ++k) m.fraction[k] = easing(theta_of(k, count));
+  if (!rates) return m;
   m.rate.resize(count);
   m.rate2.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
-    const double th = theta_of(k, count);
-    m.fraction[k] = easing(th);
-    m.rate[k] = easing.slope(th);
-    m.rate2[k] = easing.slope_rate(th);
+    m.rate[k] = easing.slope(theta_of(k, count));
+    m.rate2[k] = easing.slope_rate(theta_of(k, count));
   }
   return m;
 }

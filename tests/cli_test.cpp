@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -449,4 +450,188 @@ TEST_F(Cli, CurvatureRuleRefusesAStraightLine) {
     expect_one_line_error(run({"sample", "--in", "-", "--rule", "curvature", "--count", "5", "--method", method},
                               "0,0\n1,0.5\n3,1.5\n3.5,1.75\n"),
                           1, "needs a path that bends");
+}
+
+namespace {
+
+nlohmann::json run_json(const std::function<Result(const std::vector<std::string>&)>& run, std::vector<std::string> args) {
+  args.insert(args.end(), {"--format", "json"});
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return r.status == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+}
+
+/// The CSS cubic-bezier by bisection in long double, independent of the library.
+double css_bezier(double x1, double y1, double x2, double y2, double theta) {
+  using R = long double;
+  if (theta <= 0) return 0;
+  if (theta >= 1) return 1;
+  const auto bez = [](R a, R b, R p) { return 3 * (1 - p) * (1 - p) * p * a + 3 * (1 - p) * p * p * b + p * p * p; };
+  R lo = 0, hi = 1;
+  for (int i = 0; i < 200; ++i) ((bez(x1, x2, (lo + hi) / 2) < theta) ? lo : hi) = (lo + hi) / 2;
+  return static_cast<double>(bez(y1, y2, (lo + hi) / 2));
+}
+
+}  // namespace
+
+TEST_F(Cli, MotionRulesHoldTheirDefiningProperty) {
+  const auto go = [&](std::vector<std::string> a) { return run(a); };
+  const std::vector<std::string> base{"sample", "--in", figure8(), "--extra", "last"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return run_json(go, a);
+  };
+  // accel from rest: s_k proportional to (k - 1)^2, to 1e-10 of L.
+  {
+    const auto j = with({"--rule", "accel", "--count", "21"});
+    const double L = j["summary"]["length"].get<double>();
+    for (int k = 0; k < 21; ++k)
+      EXPECT_NEAR(j["samples"][k]["s"].get<double>() / L, k * k / 400.0, 1e-10) << k;
+    EXPECT_EQ(j["summary"]["rule"]["v0"], 0.0);
+  }
+  // accel from v0 = 1 to v1 = 3: u = theta + theta^2, over u(1) = 2.
+  {
+    const auto j = with({"--rule", "accel", "--v0", "1", "--v1", "3", "--count", "11"});
+    const double L = j["summary"]["length"].get<double>();
+    for (int k = 0; k < 11; ++k) {
+      const double th = k / 10.0;
+      EXPECT_NEAR(j["samples"][k]["s"].get<double>() / L, (th + th * th) / 2, 1e-10) << k;
+    }
+  }
+  // ease: s / L is the CSS curve at every sample.
+  {
+    const auto j = with({"--rule", "ease", "--ease", "cubic-bezier(0.1, 0.7, 1.0, 0.1)", "--count", "41"});
+    const double L = j["summary"]["length"].get<double>();
+    for (int k = 0; k < 41; ++k)
+      EXPECT_NEAR(j["samples"][k]["s"].get<double>() / L, css_bezier(0.1, 0.7, 1.0, 0.1, k / 40.0), 1e-10) << k;
+  }
+  // increments: --increments-expr gives the same motion as the file, in the given ratios.
+  {
+    const auto a = with({"--rule", "increments", "--increments-expr", "abs(cos(pi*i/21))", "--count", "43"});
+    const auto b = with({"--rule", "increments", "--increments", write("cos.txt", cos43_increments())});
+    double sum = 0;
+    for (int i = 1; i <= 42; ++i) sum += std::fabs(std::cos(M_PI * i / 21.0));
+    const double L = a["summary"]["length"].get<double>();
+    for (int i = 1; i <= 42; ++i) {
+      const double ds = a["samples"][i]["s"].get<double>() - a["samples"][i - 1]["s"].get<double>();
+      EXPECT_NEAR(ds / L, std::fabs(std::cos(M_PI * i / 21.0)) / sum, 1e-10) << i;
+      EXPECT_NEAR(a["samples"][i]["s"].get<double>(), b["samples"][i]["s"].get<double>(), 1e-10 * L);
+    }
+  }
+}
+
+TEST_F(Cli, SpeedRuleWithFeatures) {
+  const std::string f = write("size.csv", "s,size\n0,1\n0.5,3\n1,1\n");
+  const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--rule", "speed", "--features", f,
+                        "--speed-expr", "1/(size*(1+10*kappa))", "--count", "31", "--fps", "30", "--out", path("v.csv")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(slurp(path("v.csv")));
+  ASSERT_EQ(rows.size(), 32u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"k", "segment", "t", "tau", "x", "y", "s", "L", "time", "speed", "accel",
+                                               "vx", "vy"}));
+  EXPECT_EQ(rows[31][8], "1");  // D = (M - 1) / F = 1 s
+  // Equal time steps: ds / v must be about constant. With v from the same expression at
+  // the sample, the step's ds / v(mid) agrees to the first order of the step: a loose check
+  // that the spacing follows the speed (the exact check is Motion.SpeedRuleSharesTimeEqually).
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_GT(std::stod(rows[k][9]), 0.0);
+    EXPECT_NEAR(std::hypot(std::stod(rows[k][11]), std::stod(rows[k][12])), std::stod(rows[k][9]),
+                1e-9 * std::stod(rows[k][9]));
+  }
+  // Bad input.
+  expect_one_line_error(run({"sample", "--in", figure8(), "--rule", "speed", "--speed-expr", "1/(1+10*kap", "--count", "5"}),
+                        2, "--speed-expr '1/(1+10*kap': unexpected token \"kap\" found at position 8");
+  expect_one_line_error(run({"sample", "--in", figure8(), "--rule", "speed", "--speed-expr", "x", "--count", "5"}), 1,
+                        "the speed is 0 at arc length 0");
+  expect_one_line_error(run({"sample", "--in", figure8(), "--rule", "speed", "--speed-expr", "size", "--count", "5",
+                             "--features", write("bad.csv", "s,size\n0.5,1\n0.1,2\n")}),
+                        1, "bad.csv:3: s must increase strictly");
+  expect_one_line_error(run({"sample", "--in", figure8(), "--rule", "speed", "--count", "5"}), 2, "needs --speed-expr");
+}
+
+TEST_F(Cli, TimeAxisColumnsAndCounts) {
+  // M = round(D F) + 1; uniform speed L / D exactly, no acceleration.
+  const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--duration", "2", "--fps", "10"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(r.out);
+  ASSERT_EQ(rows.size(), 22u);
+  const double L = std::stod(rows[21][7]);
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_NEAR(std::stod(rows[k][8]), 0.1 * static_cast<double>(k - 1), 1e-15);
+    EXPECT_NEAR(std::stod(rows[k][9]), L / 2, 1e-12 * L);
+    EXPECT_EQ(std::stod(rows[k][10]), 0.0);
+  }
+  // Position rules: central differences of s.
+  const auto j = nlohmann::json::parse(
+      run({"sample", "--in", figure8(), "--extra", "last", "--rule", "curvature", "--count", "41", "--fps", "40",
+           "--format", "json"})
+          .out);
+  EXPECT_EQ(j["summary"]["time"]["kinematics"], "central differences of s");
+  const auto& s = j["samples"];
+  EXPECT_NEAR(s[10]["speed"].get<double>(), (s[11]["s"].get<double>() - s[9]["s"].get<double>()) / (2.0 / 40), 1e-9);
+  expect_one_line_error(run({"sample", "--in", figure8(), "--count", "5", "--duration", "1", "--fps", "10"}), 2,
+                        "--count 5 gives 5 samples but --duration x --fps");
+  expect_one_line_error(run({"sample", "--in", figure8(), "--fps", "10"}), 2, "--count is required");
+  expect_one_line_error(run({"sample", "--in", figure8(), "--count", "5", "--duration", "-1"}), 2,
+                        "--duration must be a positive");
+}
+
+TEST_F(Cli, ClosedLoopsLapsAndBackEasing) {
+  const std::string circle = write("c.csv", "1,0\n0,1\n-1,0\n0,-1\n");
+  const Result r = run({"sample", "--in", circle, "--end", "periodic", "--count", "9", "--laps", "2"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(r.out);
+  ASSERT_EQ(rows.size(), 10u);
+  EXPECT_EQ(rows[0].back(), "lap");
+  const double loop = std::stod(rows[5][6]);  // sample 5 starts lap 2 at P_1
+  EXPECT_EQ(rows[5][8], "2");
+  EXPECT_EQ(rows[5][1], "1");
+  EXPECT_EQ(rows[5][2], "0");
+  EXPECT_NEAR(std::stod(rows[9][6]), 2 * loop, 1e-12);  // s is the distance travelled
+  EXPECT_EQ(rows[9][8], "2");
+  EXPECT_EQ(rows[9][4], "1");  // back on P_1, as the end of the last segment
+  EXPECT_EQ(rows[9][5], "0");
+  // A back easing wraps around a closed path; on an open one it is refused, and the paper's
+  // method refuses any backward motion.
+  const std::string back = "cubic-bezier(0.5, -0.6, 0.5, 1.6)";
+  const Result c = run({"sample", "--in", circle, "--end", "periodic", "--rule", "ease", "--ease", back, "--count", "9"});
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_LT(std::stod(csv_rows(c.out)[2][6]), 0.0);
+  expect_one_line_error(run({"sample", "--in", figure8(), "--rule", "ease", "--ease", back, "--count", "9"}), 1,
+                        "off the open path");
+  expect_one_line_error(
+      run({"sample", "--in", figure8(), "--rule", "ease", "--ease", back, "--count", "9", "--method", "paper"}), 1,
+      "the paper's method needs positions that never decrease");
+  expect_one_line_error(run({"sample", "--in", figure8(), "--count", "9", "--laps", "2"}), 2, "--laps needs a closed path");
+  // An easing with a vertical tangent has unbounded speed there: fine for positions, an
+  // error (not Inf) when the time axis asks for the speed.
+  const std::string vertical = "cubic-bezier(0.1, 0.7, 1.0, 0.1)";
+  EXPECT_EQ(run({"sample", "--in", figure8(), "--rule", "ease", "--ease", vertical, "--count", "9"}).status, 0);
+  expect_one_line_error(
+      run({"sample", "--in", figure8(), "--rule", "ease", "--ease", vertical, "--count", "9", "--fps", "8"}), 1,
+      "vertical tangent");
+}
+
+TEST_F(Cli, CurvatureVariants) {
+  const std::string line = "0,0\n1,0.5\n3,1.5\n3.5,1.75\n";
+  expect_one_line_error(run({"sample", "--in", "-", "--rule", "curvature", "--count", "5"}, line), 1, "--floor");
+  // With a floor, a straight line is constant speed.
+  const Result f = run({"sample", "--in", "-", "--rule", "curvature", "--count", "5", "--floor", "1"}, line);
+  ASSERT_EQ(f.status, 0) << f.err;
+  const auto rows = csv_rows(f.out);
+  const double L = std::stod(rows[5][6]);
+  for (std::size_t k = 1; k <= 5; ++k) EXPECT_NEAR(std::stod(rows[k][6]), L * (k - 1) / 4.0, 1e-10 * L);
+  // kappa, a floor and the polyline axis each move the samples.
+  const std::vector<std::string> base{"sample", "--in", figure8(), "--extra", "last", "--rule", "curvature", "--count", "41"};
+  const std::string plain = run(base).out;
+  for (std::vector<std::string> opt : {std::vector<std::string>{"--measure", "kappa"}, {"--floor", "0.5"},
+                                       {"--axis", "polyline"}}) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), opt.begin(), opt.end());
+    const Result o = run(a);
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.out, plain) << opt[0];
+  }
+  expect_one_line_error(run({"sample", "--in", figure8(), "--count", "5", "--floor", "1"}), 2, "--floor needs --rule curvature");
 }

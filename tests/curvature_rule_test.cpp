@@ -44,18 +44,24 @@ Real integrate(const std::function<Real(Real)>& f, Real a, Real b, Real tol) {
 
 /// Reference integral of K ds (or K dtau) from P_1 to (segment, t).
 template <int D>
-Real reference_integral(const CubicSpline<D>& spline, SegmentParam to, CurvatureMeasure measure, Real tol) {
+Real reference_integral(const CubicSpline<D>& spline, SegmentParam to, CurvatureMeasure measure, Real tol,
+                        bool kappa = false) {
   Real sum = 0;
   for (std::size_t i = 0; i <= to.segment; ++i) {
     const Segment<D>& seg = spline.segments()[i];
     const auto f = [&](Real t) {
-      Real k2 = 0, v2 = 0;
+      Real k2 = 0, v2 = 0, dot = 0;
       for (int c = 0; c < D; ++c) {
         const Real d2 = 6 * static_cast<Real>(seg.a[3][c]) * t + 2 * static_cast<Real>(seg.a[2][c]);
         const Real d1 = (3 * static_cast<Real>(seg.a[3][c]) * t + 2 * static_cast<Real>(seg.a[2][c])) * t +
                         static_cast<Real>(seg.a[1][c]);
         k2 += d2 * d2;
         v2 += d1 * d1;
+        dot += d1 * d2;
+      }
+      if (kappa) {  // |kappa| |P'| = sqrt(|P'|^2 |P''|^2 - (P'.P'')^2) / |P'|^2
+        const Real cross = std::sqrt(std::max<Real>(0, v2 * k2 - dot * dot));
+        return measure == CurvatureMeasure::length ? cross / v2 : cross / (v2 * std::sqrt(v2));
       }
       return measure == CurvatureMeasure::length ? std::sqrt(k2) * std::sqrt(v2) : std::sqrt(k2);
     };
@@ -235,4 +241,37 @@ TEST(CurvatureRule, CountOutOfRange) {
   const ArcLengthTable<2> table(spline);
   EXPECT_THROW(curvature_positions_polyline(spline, 9, 1), Error);
   EXPECT_THROW(curvature_positions_exact(table, 1), Error);
+}
+
+TEST(CurvatureRule, KappaVariantSharesTheTurningEqually) {
+  const CubicSpline<2> spline = figure8_spline();
+  const ArcLengthTable<2> table(spline);
+  CurvatureOptions o;
+  o.quantity = CurvatureQuantity::kappa;
+  const std::size_t m = 21;
+  const std::vector<double> s = curvature_positions_exact(table, m, o);
+  const PathIntegral<2> c = curvature_integral(table, o);
+  for (std::size_t k = 1; k < m; ++k) {
+    const Real at = reference_integral(spline, table.param_at(s[k]), CurvatureMeasure::length, 1e-17L, true);
+    EXPECT_NEAR(static_cast<double>(at) / c.total(), static_cast<double>(k) / (m - 1), 1e-10) << k;
+  }
+}
+
+TEST(CurvatureRule, FloorSpreadsSamplesOverStraightRuns) {
+  const CubicSpline<2> spline = figure8_spline();
+  const ArcLengthTable<2> table(spline);
+  CurvatureOptions o;
+  o.floor = 1.0;
+  // Density K / mean(K) + 1: the integral of it up to each sample, by the reference
+  // quadrature, is shared equally.
+  const std::vector<double> s = curvature_positions_exact(table, 21, o);
+  const SegmentParam end{spline.path_segment_count() - 1, spline.segments()[spline.path_segment_count() - 1].h};
+  const Real total_k = reference_integral(spline, end, CurvatureMeasure::length, 1e-17L);
+  const Real mean = total_k / table.path_length();
+  const Real total = total_k / mean + table.path_length();
+  for (std::size_t k = 1; k < 21; ++k) {
+    const Real at = reference_integral(spline, table.param_at(s[k]), CurvatureMeasure::length, 1e-17L) / mean + s[k];
+    EXPECT_NEAR(static_cast<double>(at / total), k / 20.0, 1e-10) << k;
+  }
+  EXPECT_THROW(curvature_positions_exact(table, 21, {CurvatureQuantity::K, CurvatureMeasure::length, -1.0}), Error);
 }

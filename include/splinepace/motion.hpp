@@ -47,8 +47,10 @@ Motion uniform_motion(std::size_t count);
 /// @throws Error (invalid_argument) unless v0, v1 >= 0, finite and not both 0.
 Motion accel_motion(std::size_t count, double v0 = 0.0, double v1 = 1.0);
 
-/// @throws Error (computation_failed) where the easing's speed is unbounded at a sample.
-Motion ease_motion(std::size_t count, const Easing& easing);
+/// With `rates`, also the speed and its rate from the easing's derivatives.
+/// @throws Error (computation_failed) with `rates`, where the easing's speed is unbounded at
+///         a sample (a vertical tangent of the curve).
+Motion ease_motion(std::size_t count, const Easing& easing, bool rates = true);
 
 /// What a speed function sees at a point of the path.
 template <int D>

@@ -147,7 +147,7 @@ Motion build_motion(const SampleArgs& a, const RulePlan& plan, const ArcLengthTa
   const std::size_t m = plan.count;
   if (a.rule == "uniform") return uniform_motion(m);
   if (a.rule == "accel") return accel_motion(m, a.v0.value_or(0.0), a.v1.value_or(1.0));
-  if (a.rule == "ease") return ease_motion(m, *plan.easing);
+  if (a.rule == "ease") return ease_motion(m, *plan.easing, plan.duration.has_value());
   if (a.rule == "speed") {
     const expr::SpeedExpression& v = *plan.speed;
     return speed_motion<D>(table, m, [&v](const PathPoint<D>& p) { return v(p); });
