@@ -63,6 +63,7 @@ add_library(splinepace_io
   io/src/numbers.cpp
   io/src/points.cpp
   io/src/samples.cpp
+  io/src/svg_plot.cpp
   io/src/text.cpp)
 add_library(splinepace::io ALIAS splinepace_io)
 target_include_directories(splinepace_io PUBLIC

@@ -621,7 +621,7 @@ TEST_F(Cli, CurvatureVariants) {
   ASSERT_EQ(f.status, 0) << f.err;
   const auto rows = csv_rows(f.out);
   const double L = std::stod(rows[5][6]);
-  for (std::size_t k = 1; k <= 5; ++k) EXPECT_NEAR(std::stod(rows[k][6]), L * (k - 1) / 4.0, 1e-10 * L);
+  for (std::size_t k = 1; k <= 5; ++k) EXPECT_NEAR(std::stod(rows[k][6]), L * static_cast<double>(k - 1) / 4.0, 1e-10 * L);
   // kappa, a floor and the polyline axis each move the samples.
   const std::vector<std::string> base{"sample", "--in", figure8(), "--extra", "last", "--rule", "curvature", "--count", "41"};
   const std::string plain = run(base).out;

@@ -253,7 +253,7 @@ TEST(CurvatureRule, KappaVariantSharesTheTurningEqually) {
   const PathIntegral<2> c = curvature_integral(table, o);
   for (std::size_t k = 1; k < m; ++k) {
     const Real at = reference_integral(spline, table.param_at(s[k]), CurvatureMeasure::length, 1e-17L, true);
-    EXPECT_NEAR(static_cast<double>(at) / c.total(), static_cast<double>(k) / (m - 1), 1e-10) << k;
+    EXPECT_NEAR(static_cast<double>(at) / c.total(), static_cast<double>(k) / static_cast<double>(m - 1), 1e-10) << k;
   }
 }
 
@@ -271,7 +271,7 @@ TEST(CurvatureRule, FloorSpreadsSamplesOverStraightRuns) {
   const Real total = total_k / mean + table.path_length();
   for (std::size_t k = 1; k < 21; ++k) {
     const Real at = reference_integral(spline, table.param_at(s[k]), CurvatureMeasure::length, 1e-17L) / mean + s[k];
-    EXPECT_NEAR(static_cast<double>(at / total), k / 20.0, 1e-10) << k;
+    EXPECT_NEAR(static_cast<double>(at / total), static_cast<double>(k) / 20.0, 1e-10) << k;
   }
   EXPECT_THROW(curvature_positions_exact(table, 21, {CurvatureQuantity::K, CurvatureMeasure::length, -1.0}), Error);
 }

@@ -56,7 +56,7 @@ Real time_to(const CubicSpline<2>& spline, const ArcLengthTable<2>& table, const
 TEST(Motion, AccelFromRestIsQuadratic) {
   const Motion m = accel_motion(11);
   for (std::size_t k = 0; k < 11; ++k) {
-    const double th = k / 10.0;
+    const double th = static_cast<double>(k) / 10.0;
     EXPECT_NEAR(m.fraction[k], th * th, 1e-15);
     EXPECT_NEAR(m.rate[k], 2 * th, 1e-15);
     EXPECT_EQ(m.rate2[k], 2.0);
@@ -72,7 +72,7 @@ TEST(Motion, AccelFromRestIsQuadratic) {
 TEST(Motion, EaseIsTheCssCurveAtEachSample) {
   const Easing e = Easing::parse("ease-in-out");
   const Motion m = ease_motion(21, e);
-  for (std::size_t k = 0; k < 21; ++k) EXPECT_EQ(m.fraction[k], e(k / 20.0));
+  for (std::size_t k = 0; k < 21; ++k) EXPECT_EQ(m.fraction[k], e(static_cast<double>(k) / 20.0));
   const Motion back = ease_motion(21, Easing::parse("cubic-bezier(0.5, -0.6, 0.5, 1.6)"));
   EXPECT_FALSE(back.forward_over_path());
 }
