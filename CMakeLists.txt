@@ -18,6 +18,11 @@ endif()
 # Warnings live on an interface target so that they apply to our code only.
 add_library(splinepace_warnings INTERFACE)
 target_compile_options(splinepace_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow)
+# GCC 12 at -O3 reports -Wrestrict inside std::string for plain assignments of short literals
+# (GCC bug 105329, fixed in 13): a false positive, silenced there only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(splinepace_warnings INTERFACE -Wno-restrict)
+endif()
 if(SPLINEPACE_WARNINGS_AS_ERRORS)
   target_compile_options(splinepace_warnings INTERFACE -Werror)
 endif()
@@ -88,7 +93,12 @@ target_link_libraries(splinepace_expr PUBLIC splinepace splinepace_io
 # ---- command line ---------------------------------------------------------------------------
 if(SPLINEPACE_BUILD_CLI)
   find_package(CLI11 REQUIRED)
-  add_executable(splinepace_cli tools/cli/main.cpp tools/cli/commands.cpp tools/cli/common.cpp tools/cli/sample.cpp)
+  file(READ "${PROJECT_SOURCE_DIR}/examples/figure8.csv" SPLINEPACE_FIGURE8_CSV)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/figure8.csv")
+  configure_file(tools/cli/figure8_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/figure8_data.cpp" @ONLY)
+  add_executable(splinepace_cli tools/cli/main.cpp tools/cli/commands.cpp tools/cli/common.cpp tools/cli/sample.cpp
+                                tools/cli/plots.cpp tools/cli/figures.cpp "${CMAKE_CURRENT_BINARY_DIR}/figure8_data.cpp")
+  target_include_directories(splinepace_cli PRIVATE tools/cli)
   set_target_properties(splinepace_cli PROPERTIES OUTPUT_NAME splinepace)
   target_link_libraries(splinepace_cli PRIVATE splinepace_io splinepace_expr CLI11::CLI11 splinepace_warnings)
 endif()

@@ -94,12 +94,16 @@ void panel_svg(std::string& out, const Panel& p, int id) {
              tick_label(t, xstep) + "</text>\n";
     }
     if (f.log_y) {
+      const double decades = f.ymax - f.ymin;
+      const int every = decades > 20 ? 3 : decades > 10 ? 2 : 1;  // label density
       for (double e = std::ceil(f.ymin - 1e-9); e <= f.ymax + 1e-9; e += 1.0) {
+        const bool labelled = static_cast<long long>(std::llround(e)) % every == 0;
         const double Y = f.top + (f.ymax - e) / (f.ymax - f.ymin) * f.height;
         out += "<line x1=\"" + fmt(f.left - 4) + "\" y1=\"" + fmt(Y) + "\" x2=\"" + fmt(f.left) + "\" y2=\"" + fmt(Y) +
                "\" stroke=\"#000000\" stroke-width=\"0.8\"/>\n";
         out += "<line x1=\"" + fmt(f.left) + "\" y1=\"" + fmt(Y) + "\" x2=\"" + fmt(f.left + f.width) + "\" y2=\"" +
                fmt(Y) + "\" stroke=\"#e4e4e4\" stroke-width=\"0.6\"/>\n";
+        if (!labelled) continue;
         char ex[16];
         std::snprintf(ex, sizeof ex, "%d", static_cast<int>(e));
         out += "<text x=\"" + fmt(f.left - 7) + "\" y=\"" + fmt(Y + 4) + "\" text-anchor=\"end\">10<tspan dy=\"-5\" "
@@ -173,21 +177,32 @@ void panel_svg(std::string& out, const Panel& p, int id) {
   for (const Series& s : a.series)
     if (!s.label.empty()) entries.push_back(&s);
   if (a.legend && !entries.empty()) {
-    double wmax = 0;
-    for (const Series* s : entries) wmax = std::max(wmax, 6.3 * static_cast<double>(s->label.size()));
-    const double w = wmax + 34, h = 16.0 * static_cast<double>(entries.size()) + 6;
-    const double x0 = f.left + f.width - w - 6, y0 = f.top + 6;
+    std::vector<double> widths;
+    for (const Series* s : entries) widths.push_back(6.3 * static_cast<double>(s->label.size()) + 34);
+    double w = 0, h = 0;
+    if (a.legend_row) {
+      for (double x : widths) w += x;
+      h = 22;
+    } else {
+      w = *std::max_element(widths.begin(), widths.end());
+      h = 16.0 * static_cast<double>(entries.size()) + 6;
+    }
+    const double x0 = a.legend_at ? (*a.legend_at)[0] : f.left + f.width - w - 6;
+    const double y0 = a.legend_at ? (*a.legend_at)[1] : f.top + 6;
     out += "<rect x=\"" + fmt(x0) + "\" y=\"" + fmt(y0) + "\" width=\"" + fmt(w) + "\" height=\"" + fmt(h) +
            "\" fill=\"#ffffff\" fill-opacity=\"0.9\" stroke=\"#888888\" stroke-width=\"0.6\"/>\n";
+    double ex = x0;
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const Series& s = *entries[i];
-      const double yy = y0 + 12 + 16.0 * static_cast<double>(i);
+      const double yy = a.legend_row ? y0 + 15 : y0 + 12 + 16.0 * static_cast<double>(i);
+      const double xx = a.legend_row ? ex : x0;
+      ex += widths[i];
       if (s.line)
-        out += "<line x1=\"" + fmt(x0 + 5) + "\" y1=\"" + fmt(yy - 4) + "\" x2=\"" + fmt(x0 + 25) + "\" y2=\"" +
+        out += "<line x1=\"" + fmt(xx + 5) + "\" y1=\"" + fmt(yy - 4) + "\" x2=\"" + fmt(xx + 25) + "\" y2=\"" +
                fmt(yy - 4) + "\" stroke=\"" + s.color + "\" stroke-width=\"" + fmt(s.width) + "\"" +
                (s.dashed ? " stroke-dasharray=\"5,3\"" : "") + "/>\n";
-      if (s.marker != Marker::none) marker_svg(out, s.marker, x0 + 15, yy - 4, s.size, s.color, "", s.width);
-      out += "<text x=\"" + fmt(x0 + 30) + "\" y=\"" + fmt(yy) + "\">" + xml_escape(s.label) + "</text>\n";
+      if (s.marker != Marker::none) marker_svg(out, s.marker, xx + 15, yy - 4, s.size, s.color, "", s.width);
+      out += "<text x=\"" + fmt(xx + 30) + "\" y=\"" + fmt(yy) + "\">" + xml_escape(s.label) + "</text>\n";
     }
   }
 }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common.hpp"
+#include "figures.hpp"
 #include "sample.hpp"
 #include "splinepace/io/points.hpp"
 #include "splinepace/io/text.hpp"
@@ -73,9 +74,26 @@ Commands::Commands(CLI::App& app) {
   implicit_->add_flag("--local", implicit_args_.local,
                       "segment start moved to the origin: F is then evaluated at (x - a0, y - b0)");
   implicit_->add_option("--out", implicit_args_.out, "output JSON file or - for stdout (default)");
+
+  figures_ = app.add_subcommand("figures", "write the paper's figures (SVG and CSV) from the bundled figure-eight");
+  figures_->add_option("--out", figures_args_.out, "output directory (created if missing)")->required();
+  figures_->add_option("--fps", figures_args_.fps, "frame rate of anim.svg (default 10)")->check(CLI::Range(0.1, 1000.0));
+  demo_ = app.add_subcommand("demo", "the figures, the animation and a summary table of the paper's example");
+  demo_->add_option("--out", figures_args_.out, "output directory (default ./splinepace-demo)");
+  demo_->add_option("--fps", figures_args_.fps, "frame rate of anim.svg (default 10)")->check(CLI::Range(0.1, 1000.0));
 }
 
 int Commands::run() {
+  if (figures_->parsed() || demo_->parsed()) {
+    const std::string dir = figures_args_.out.empty() ? "splinepace-demo" : figures_args_.out;
+    const std::string table = write_figures(dir, figures_args_.fps);
+    if (demo_->parsed()) {
+      std::cout << "splinepace demo: the paper's figure-eight (19 points + the additional 20th), --extra last\n"
+                << "figures written to " << dir << ": fig1 fig3 fig4 fig5 fig6 errors (.svg + .csv), anim.svg\n\n"
+                << table;
+    }
+    return 0;
+  }
   const auto t_start = Clock::now();
   const io::PointData data = io::read_points(spline_.in);
   const bool three = data.dimension == 3;

@@ -40,6 +40,9 @@ struct SampleArgs {
   // Time axis and loops.
   std::optional<double> duration, fps;
   std::optional<std::size_t> laps;
+  // Plots of the run (2D).
+  std::string svg;
+  std::string animate;
   // The paper's method (paper-notes.md §5).
   std::size_t m1 = 9;
   std::string length = "poly";
@@ -51,6 +54,11 @@ struct SampleArgs {
 struct MeasureArgs {
   std::string out = "-";
   std::size_t m1 = 9;
+};
+
+struct FiguresArgs {
+  std::string out;
+  double fps = 10;
 };
 
 struct ImplicitArgs {
@@ -69,6 +77,9 @@ class Commands {
   CLI::App* sample_ = nullptr;
   CLI::App* measure_ = nullptr;
   CLI::App* implicit_ = nullptr;
+  CLI::App* figures_ = nullptr;
+  CLI::App* demo_ = nullptr;
+  FiguresArgs figures_args_;
   SplineArgs spline_;
   SampleArgs sample_args_;
   MeasureArgs measure_args_;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string_view>
 
+#include "plots.hpp"
 #include "splinepace/expr/speed_expression.hpp"
 #include "splinepace/io/numbers.hpp"
 #include "splinepace/io/text.hpp"
@@ -230,22 +231,55 @@ std::pair<double, double> differenced(Dist dist, std::size_t k, std::size_t coun
   return {speed, accel};
 }
 
+/// Most samples a plot (--svg, --animate) takes: beyond this an SVG is too big to be useful.
+constexpr std::size_t max_plot_samples = 100000;
+
+void check_plot_options(const SampleArgs& a, std::size_t count, int dimension) {
+  if (a.svg.empty() && a.animate.empty()) return;
+  if (dimension != 2) usage_error("--svg and --animate plot planar curves only; this input is 3D");
+  if (count > max_plot_samples)
+    usage_error("--svg and --animate plot at most " + std::to_string(max_plot_samples) + " samples; this run has " +
+                std::to_string(count));
+  for (const std::string& f : {a.svg, a.animate})
+    if (!f.empty() && (f == a.out || io::same_file(f, a.out))) usage_error(f + " is also the --out file");
+}
+
+/// Writes --svg and --animate for a planar run.
+void write_plots(const SampleArgs& a, const RulePlan& plan, const CubicSpline<2>& spline,
+                 const std::vector<Sample<2>>& samples) {
+  const std::string title = std::to_string(samples.size()) + " samples, rule " + a.rule + ", method " + a.method;
+  if (!a.svg.empty()) {
+    io::OutputFile out(a.svg);
+    out.write(run_plot_svg(spline, samples, title));
+    out.commit();
+  }
+  if (!a.animate.empty()) {
+    io::OutputFile out(a.animate);
+    out.write(animation_svg({{curve_panel(spline, samples, title, 0, 0, 600, 340), samples}}, 600, 340,
+                            plan.fps.value_or(24.0)));
+    out.commit();
+  }
+}
+
 template <int D, class Produce, class Summary>
-int emit_samples(const SampleArgs& a, std::size_t count, io::SampleColumns columns, Produce produce, Summary summary) {
+int emit_samples(const SampleArgs& a, std::size_t count, io::SampleColumns columns, Produce produce, Summary summary,
+                 std::vector<Sample<D>>* keep) {
+  Sample<D> s;
+  io::SampleExtras<D> x;
   if (a.summary_only) {
-    Sample<D> s;
-    io::SampleExtras<D> x;
-    for (std::size_t k = 1; k <= count; ++k) produce(k, s, x);
+    for (std::size_t k = 1; k <= count; ++k) {
+      produce(k, s, x);
+      if (keep) keep->push_back(s);
+    }
     std::cout << summary().dump(2) << "\n";
     return 0;
   }
   io::OutputFile out(a.out);
   io::SampleWriter<D> writer(out, output_format(a.out, a.format), columns);
-  Sample<D> s;
-  io::SampleExtras<D> x;
   for (std::size_t k = 1; k <= count; ++k) {
     produce(k, s, x);
     writer.write(k, s, x);
+    if (keep) keep->push_back(s);
   }
   writer.finish(summary());
   out.commit();
@@ -329,7 +363,13 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
                        {"place", ms_since(t0)}};
     return j;
   };
-  return emit_samples<D>(a, count, {plan.laps > 1, plan.duration.has_value()}, produce, summary);
+  const bool plots = !a.svg.empty() || !a.animate.empty();
+  std::vector<Sample<D>> kept;
+  const int status = emit_samples<D>(a, count, {plan.laps > 1, plan.duration.has_value()}, produce, summary,
+                                     plots ? &kept : nullptr);
+  if constexpr (D == 2)
+    if (plots) write_plots(a, plan, spline, kept);
+  return status;
 }
 
 /// --method paper: the whole walk runs first (it is sequential and needs the end
@@ -401,7 +441,10 @@ int run_paper(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
     std::tie(x.speed, x.accel) = differenced([&](std::size_t i) { return res.samples[i].s; }, k - 1, count, dt);
     x.velocity = unit_tangent(spline, s) * x.speed;
   };
-  return emit_samples<2>(a, count, {false, plan.duration.has_value()}, produce, [&] { return j; });
+  const int status =
+      emit_samples<2>(a, count, {false, plan.duration.has_value()}, produce, [&] { return j; }, nullptr);
+  write_plots(a, plan, spline, res.samples);
+  return status;
 }
 
 }  // namespace
@@ -455,13 +498,20 @@ void add_sample_options(CLI::App& cmd, SampleArgs& a) {
   cmd.add_option("--format", a.format, "csv or json (default: from the --out extension, else csv)")
       ->check(CLI::IsMember({"csv", "json"}));
   cmd.add_flag("--summary-only", a.summary_only, "do all the work, print only the JSON summary");
+  cmd.add_option("--svg", a.svg, "also plot the run (2D): the curve, data points, samples coloured by speed, a speed panel");
+  cmd.add_option("--animate", a.animate,
+                 "also write an animated SVG (SMIL): a marker moving through the samples, one per frame at --fps "
+                 "(default 24)");
 }
 
 int run_sample(const io::PointData& data, const SplineArgs& sa, const SampleArgs& a, Clock::time_point t_start) {
   if (a.method == "paper")
     require_planar(data, "the paper's method (its implicit form, eq. (2), needs 2D; use --method exact)");
   const RulePlan plan = plan_rule(a);
+  check_plot_options(a, plan.count, data.dimension);
   if (!a.summary_only) refuse_overwriting_input(sa.in, a.out);
+  for (const std::string& f : {a.svg, a.animate})
+    if (!f.empty()) refuse_overwriting_input(sa.in, f);
   const double t_read = ms_since(t_start);
   if (a.method == "paper") return run_paper(data, sa, a, plan, t_read);
   return data.dimension == 3 ? run_exact<3>(data, sa, a, plan, t_read) : run_exact<2>(data, sa, a, plan, t_read);

@@ -36,6 +36,9 @@ struct Axes {
   std::optional<std::array<double, 4>> limits;  ///< xmin, xmax, ymin, ymax (else from the data)
   std::vector<Series> series;
   bool legend = true;
+  /// Where the legend goes, in figure pixels (top left); default: inside the plot, top right.
+  std::optional<std::array<double, 2>> legend_at;
+  bool legend_row = false;  ///< entries side by side instead of stacked
   bool ticks = true;  ///< numbers on the axes (insets may leave them out)
 };
 

@@ -1,0 +1,41 @@
+// Building blocks of the CLI's plots: the curve, data points and samples as plot series, the
+// plot of one run (--svg), and SMIL animations (--animate, anim.svg).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "splinepace/io/svg_plot.hpp"
+#include "splinepace/splinepace.hpp"
+
+namespace splinepace::cli {
+
+/// The spline as a line: the sampled range, and the run-out of an additional point dashed.
+std::vector<io::Series> curve_series(const CubicSpline<2>& spline, int per_segment = 48);
+/// The data points the spline interpolates, marked x with class "data".
+io::Series data_series(const CubicSpline<2>& spline);
+/// Sample markers; `css_class` is put on every marker.
+io::Series sample_series(const std::vector<Sample<2>>& samples, const std::string& label, io::Marker marker,
+                         const std::string& color, const std::string& css_class);
+
+/// Relative speed at each sample: the local spacing over the mean spacing (central
+/// differences of s, one-sided at the ends).
+std::vector<double> relative_speed(const std::vector<Sample<2>>& samples);
+
+/// One run: the curve, the data points, the samples coloured by speed, and a panel of the
+/// relative speed along the path.
+std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<2>>& samples, const std::string& title);
+
+/// A marker that moves through `samples`, one per frame at `fps`, in every panel of `panels`
+/// (each with its own samples), as SMIL <animate> elements with calcMode="discrete".
+struct AnimatedPanel {
+  io::Panel panel;
+  std::vector<Sample<2>> samples;
+};
+std::string animation_svg(const std::vector<AnimatedPanel>& panels, double width, double height, double fps);
+
+/// The panel of a curve with its samples, for animations.
+io::Panel curve_panel(const CubicSpline<2>& spline, const std::vector<Sample<2>>& samples, const std::string& title,
+                      double x, double y, double width, double height);
+
+}  // namespace splinepace::cli
