@@ -24,8 +24,13 @@ if(SPLINEPACE_BUILD_CLI)
   add_executable(splinepace_cli_tests cli_test.cpp)
   target_link_libraries(splinepace_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gmock
                                                      GTest::gtest_main splinepace_warnings)
+  find_program(SPLINEPACE_XMLLINT xmllint)
+  find_program(SPLINEPACE_RSVG rsvg-convert)
   target_compile_definitions(splinepace_cli_tests PRIVATE
     SPLINEPACE_CLI="$<TARGET_FILE:splinepace_cli>"
+    SPLINEPACE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    SPLINEPACE_XMLLINT="$<$<BOOL:${SPLINEPACE_XMLLINT}>:${SPLINEPACE_XMLLINT}>"
+    SPLINEPACE_RSVG="$<$<BOOL:${SPLINEPACE_RSVG}>:${SPLINEPACE_RSVG}>"
     SPLINEPACE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   add_dependencies(splinepace_cli_tests splinepace_cli)
   gtest_discover_tests(splinepace_cli_tests DISCOVERY_TIMEOUT 60)

@@ -635,3 +635,86 @@ TEST_F(Cli, CurvatureVariants) {
   }
   expect_one_line_error(run({"sample", "--in", figure8(), "--count", "5", "--floor", "1"}), 2, "--floor needs --rule curvature");
 }
+
+namespace {
+
+std::string capture(const std::string& cmd) {
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_F(Cli, FiguresMatchTheGoldenSamples) {
+  const Result r = run({"figures", "--out", path("figs")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The numbers behind Figs. 4-6, pinned: both methods' sample positions to 1e-9 (the
+  // coordinates are ~100; rounding differences between builds are ~1e-13).
+  for (const char* name : {"fig4.csv", "fig5.csv", "fig6.csv"}) {
+    const auto got = csv_rows(slurp(path("figs/") + name));
+    const auto want = csv_rows(slurp(std::string(SPLINEPACE_GOLDEN_DIR "/") + name));
+    ASSERT_EQ(got.size(), want.size()) << name;
+    ASSERT_EQ(got[0], want[0]) << name;
+    for (std::size_t k = 1; k < want.size(); ++k)
+      for (std::size_t c = 1; c < want[k].size(); ++c)
+        EXPECT_NEAR(std::stod(got[k][c]), std::stod(want[k][c]), 1e-9) << name << " row " << k << " " << want[0][c];
+  }
+  for (const char* f : {"fig1.svg", "fig1.csv", "fig3.svg", "fig3.csv", "errors.svg", "errors.csv", "anim.svg"})
+    EXPECT_TRUE(std::filesystem::exists(path("figs/") + f)) << f;
+  // The demo prints the summary table with the paper-notes §4 figures.
+  const Result d = run({"demo", "--out", path("demo")});
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_THAT(d.out, HasSubstr("uniform                     paper   41  0.7855"));
+  EXPECT_THAT(d.out, HasSubstr("#21: 0.527"));
+}
+
+TEST_F(Cli, FigureSvgsParseHoldTheirMarkersAndRender) {
+  const std::string xmllint = SPLINEPACE_XMLLINT, rsvg = SPLINEPACE_RSVG;
+  if (xmllint.empty() || rsvg.empty()) GTEST_SKIP() << "xmllint or rsvg-convert not installed (scripts/install-deps)";
+  ASSERT_EQ(run({"figures", "--out", path("figs")}).status, 0);
+  ASSERT_EQ(run({"sample", "--in", figure8(), "--extra", "last", "--count", "81", "--svg", path("run.svg"), "--animate",
+                 path("anim.svg"), "--out", path("run.csv")})
+                .status,
+            0);
+  const auto count = [&](const std::string& file, const std::string& cls) {
+    return std::stoi(capture(shell_quote(xmllint) + " --xpath \"count(//*[@class='" + cls + "'])\" " +
+                             shell_quote(file) + " 2>&1"));
+  };
+  struct Want {
+    const char* file;
+    int paper, exact, data;
+  };
+  for (const Want w : {Want{"fig4.svg", 41, 41, 20}, Want{"fig5.svg", 41, 41, 20}, Want{"fig6.svg", 43, 43, 20},
+                       Want{"fig3.svg", 0, 0, 20}}) {
+    const std::string f = path("figs/") + w.file;
+    EXPECT_EQ(std::system((shell_quote(xmllint) + " --noout " + shell_quote(f)).c_str()), 0) << w.file;
+    EXPECT_EQ(count(f, "sample paper"), w.paper) << w.file;
+    EXPECT_EQ(count(f, "sample exact"), w.exact) << w.file;
+    EXPECT_EQ(count(f, "data"), w.data) << w.file;
+  }
+  EXPECT_EQ(count(path("run.svg"), "sample"), 81);
+  EXPECT_EQ(count(path("anim.svg"), "mover"), 1);
+  // Each renders to a PNG far larger than a blank page of the same size compresses to.
+  write("blank.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"600\" height=\"520\"><rect width=\"600\" "
+                     "height=\"520\" fill=\"#fff\"/></svg>");
+  ASSERT_EQ(std::system((shell_quote(rsvg) + " " + shell_quote(path("blank.svg")) + " -o " + shell_quote(path("blank.png")))
+                            .c_str()),
+            0);
+  const auto blank = std::filesystem::file_size(path("blank.png"));
+  for (const std::string f : {"figs/fig1", "figs/fig3", "figs/fig4", "figs/fig5", "figs/fig6", "figs/errors",
+                              "figs/anim", "run", "anim"}) {
+    const std::string png = path(f + ".png");
+    ASSERT_EQ(std::system((shell_quote(rsvg) + " " + shell_quote(path(f + ".svg")) + " -o " + shell_quote(png)).c_str()), 0)
+        << f;
+    EXPECT_GT(std::filesystem::file_size(png), 5 * blank) << f;
+  }
+  expect_one_line_error(run({"sample", "--in", "-", "--count", "3", "--svg", path("x.svg")}, "0,0,0\n1,1,1\n2,0,1\n"), 2,
+                        "planar curves only");
+  expect_one_line_error(run({"sample", "--in", figure8(), "--count", "200000", "--svg", path("x.svg")}), 2,
+                        "at most 100000 samples");
+}
