@@ -8,6 +8,7 @@ option(SPLINEPACE_BUILD_CLI "Build the splinepace command" ${PROJECT_IS_TOP_LEVE
 option(SPLINEPACE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SPLINEPACE_NATIVE "Optimize for this machine's processor (-march=native)" OFF)
 set(SPLINEPACE_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(SPLINEPACE_FUZZ "Build the libFuzzer targets (needs clang; see scripts/fuzz)" OFF)
 
 include(GNUInstallDirs)
 
@@ -110,4 +111,8 @@ endif()
 
 if(SPLINEPACE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(SPLINEPACE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -157,7 +157,7 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
   const double coincident = coincidence_ulps * DBL_EPSILON * scale;
   if (opt.extra == ExtraPoint::reflect) p.push_back(p.back() * 2.0 - p[p.size() - 2]);
   if (periodic) {
-    if (norm(p.back() - p.front()) <= coincident) p.back() = p.front();  // the seam is given
+    if (norm(p.back() - p.front()) <= seam_tolerance * scale) p.back() = p.front();  // the seam is given
     else p.push_back(p.front());                                          // close the curve
     if (p.size() < 4)
       throw Error(ErrorCode::too_few_points,

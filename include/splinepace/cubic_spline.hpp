@@ -142,4 +142,9 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> points, const FitOptions
 /// Two points closer than this (relative to the coordinate scale) count as coincident.
 inline constexpr double coincidence_ulps = 8.0;
 
+/// A periodic curve's last point within this (relative to the coordinate scale) of its first
+/// is the seam itself: exported closed paths carry rounding, and a closing segment shorter
+/// than this would be noise, not geometry.
+inline constexpr double seam_tolerance = 1e-10;
+
 }  // namespace splinepace

@@ -98,6 +98,10 @@ CsvTable parse_csv(std::string_view text, const std::string& source, std::size_t
         for (auto f : fields) {
           std::string name = unquote(f);
           if (name.empty()) fail_at(source, line_no, "empty column name in the header");
+          for (unsigned char ch : name)
+            if (ch < 0x20 || ch == 0x7f)
+              fail_at(source, line_no, "neither numbers nor a header of column names: " + quote_value(f) +
+                                           " (binary data?)");
           for (const auto& seen : table.header)
             if (seen == name) fail_at(source, line_no, "column " + quote_value(name) + " appears twice in the header");
           table.header.push_back(std::move(name));

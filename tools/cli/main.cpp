@@ -42,6 +42,15 @@ int main(int argc, char** argv) {
   splinepace::cli::Commands commands(app);
 
   std::vector<std::string> args = join_negative_values(argc, argv);
+  if (!args.empty() && !args[0].empty() && args[0][0] != '-') {
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->check_name(args[0]);
+    if (!known) {
+      std::cerr << "splinepace: error: unknown subcommand '" << args[0]
+                << "'; expected sample, measure, implicit, figures or demo (see --help)\n";
+      return 2;
+    }
+  }
   std::reverse(args.begin(), args.end());  // CLI11 consumes a reversed vector
   try {
     app.parse(args);

@@ -1,0 +1,50 @@
+// Fit and place with arbitrary numbers and options: every sample that comes out is finite,
+// on the path, in order, and the last is P_n; the paper's method and the curvature rule either
+// work or throw splinepace::Error.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "fuzz_support.hpp"
+#include "splinepace/splinepace.hpp"
+
+using namespace splinepace;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  fuzz::Bytes in(data, size);
+  FitOptions<2> opt;
+  const uint8_t o = in.byte();
+  opt.parameterization = static_cast<Parameterization>(o % 3);
+  opt.end = static_cast<EndCondition>((o / 3) % 4);
+  opt.extra = static_cast<ExtraPoint>((o / 12) % 3);
+  if (opt.end == EndCondition::clamped) {
+    opt.start_tangent = Vec2{{in.number(), in.number()}};
+    opt.end_tangent = Vec2{{in.number(), in.number()}};
+  }
+  const std::size_t count = 2 + in.byte() % 64;
+  std::vector<Vec2> pts;
+  while (!in.empty() && pts.size() < 64) pts.push_back(Vec2{{in.number(), in.number()}});
+  try {
+    const CubicSpline<2> spline = fit_cubic_spline<2>(pts, opt);
+    const ArcLengthTable<2> table(spline);
+    const double L = table.path_length();
+    fuzz::require(std::isfinite(L) && L > 0, "length");
+    const auto samples = place_exact(table, map_to_targets(uniform_positions(count), L));
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      fuzz::require(all_finite(samples[k].point) && std::isfinite(samples[k].s), "sample not finite");
+      fuzz::require(k == 0 || samples[k].s >= samples[k - 1].s - 1e-9 * L, "arc length decreases");
+    }
+    fuzz::require(samples.back().point == spline.path_end_point(), "last sample is not P_n");
+    try {
+      const PaperResult p = place_paper(table, uniform_positions(count));
+      for (const auto& s : p.samples) fuzz::require(all_finite(s.point), "paper sample not finite");
+    } catch (const Error&) {
+    }
+    try {
+      for (double s : curvature_positions_exact(table, count)) fuzz::require(std::isfinite(s), "curvature rule");
+    } catch (const Error&) {
+    }
+  } catch (const Error&) {
+  }
+  return 0;
+}
