@@ -201,6 +201,14 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
         throw Error(ErrorCode::computation_failed,
                     "the spline coefficients of segment " + std::to_string(i + 1) +
                         " overflow; rescale the data");
+    // At extreme magnitudes (chord length beyond about 1e150 or below 1e-150) a3 ~ scale/h^3
+    // under- or overflows and the cubic no longer reaches P_{i+1}: refuse rather than return
+    // a curve that misses its own data. Normal fits meet this to about 1e-15 of the scale.
+    if (!(norm(seg.position(h[i]) - p[i + 1]) <= 1e-9 * scale))
+      throw Error(ErrorCode::computation_failed,
+                  "segment " + std::to_string(i + 1) +
+                      " cannot be represented in double at this magnitude (its cubic coefficients under- or "
+                      "overflow); rescale the data (to coordinates near 1) or use --param centripetal or uniform");
     s.knots_[i + 1] = s.knots_[i] + h[i];
   }
   s.points_ = std::move(p);

@@ -28,6 +28,7 @@ PathIntegral<D>::PathIntegral(const ArcLengthTable<D>& table, Density density, d
   }
   if (!std::isfinite(rough)) throw Error(ErrorCode::computation_failed, "the integral along the path is not finite");
   const double tolerance = relative_tolerance * rough / table.spline().path_end();  // per unit of tau
+  piece_budget_ = 256 * panels + 4096;
   piece_value_.push_back(0.0);
   for (std::size_t p = 0; p < panels; ++p)
     add_piece(table.panel_segment(p), table.panel_start(p), table.panel_end(p), whole[p], tolerance, 0);
@@ -63,8 +64,13 @@ void PathIntegral<D>::add_piece(std::size_t segment, double t0, double t1, doubl
                                 int depth) {
   const double mid = 0.5 * (t0 + t1);
   const double left = integrate(segment, t0, mid), right = integrate(segment, mid, t1);
-  // A density with a kink (|P''| where P'' = 0) stops at the depth limit on a negligible piece.
-  if (depth >= 40 || std::fabs(left + right - whole) <= tolerance * (t1 - t0)) {
+  // Accepted when the halves agree to the tolerance, or to rounding (a density whose values
+  // dwarf the total cannot be integrated more finely than that). A density with a kink
+  // (|P''| where P'' = 0) stops at the depth limit on a negligible piece; the piece budget
+  // bounds the work whatever the density does.
+  const double rounding = 64.0 * eps * (std::fabs(left) + std::fabs(right));
+  if (depth >= 40 || piece_t_.size() >= piece_budget_ ||
+      std::fabs(left + right - whole) <= std::max(tolerance * (t1 - t0), rounding)) {
     piece_segment_.push_back(segment);
     piece_t_.push_back(t0);
     piece_end_t_.push_back(t1);

@@ -121,9 +121,9 @@ Sample<D> ExactPlacer<D>::place(double target) {
       if (halley >= lo && halley <= hi) {
         next = halley;
         // Cubic convergence: the next correction is about |dt|^3 ((v'/v)^2 + 1/width^2).
-        const double cw = dv * inv_v * width;
-        converged = std::fabs(dt) * dt * dt * (cw * cw + 1.0) <=
-                    DBL_EPSILON * std::max(std::fabs(next), width) * width * width;
+        // In units of the panel width, so that nothing overflows at huge coordinates.
+        const double cw = dv * inv_v * width, r = std::fabs(dt) / width;
+        converged = r * r * r * (cw * cw + 1.0) <= DBL_EPSILON * std::max(std::fabs(next), width) / width;
         residual = f + dt * (v + 0.5 * dv * dt);  // the Taylor model of f at `next`
       }
     }

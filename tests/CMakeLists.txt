@@ -35,3 +35,12 @@ if(SPLINEPACE_BUILD_CLI)
   add_dependencies(splinepace_cli_tests splinepace_cli)
   gtest_discover_tests(splinepace_cli_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The fuzz targets' bodies, replayed on their corpora and on every input a fuzzing run found.
+add_executable(splinepace_fuzz_regressions fuzz/regression_test.cpp fuzz/fuzz_readers.cpp fuzz/fuzz_expressions.cpp
+                                           fuzz/fuzz_fit_place.cpp)
+target_compile_definitions(splinepace_fuzz_regressions PRIVATE SPLINEPACE_FUZZ_REGRESSION
+                           SPLINEPACE_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
+target_link_libraries(splinepace_fuzz_regressions PRIVATE splinepace splinepace_io splinepace_expr GTest::gtest
+                                                          GTest::gtest_main splinepace_warnings)
+gtest_discover_tests(splinepace_fuzz_regressions DISCOVERY_TIMEOUT 60)

@@ -135,16 +135,19 @@ TEST_F(Cli, HostileInputIsRejectedOnOneLine) {
 }
 
 TEST_F(Cli, HugeAndTinyCoordinatesGiveFiniteOutputOrAClearError) {
-  for (std::string scale : {"1e150", "1e-150", "1e300"}) {
+  for (std::string scale : {"1e150", "1e-150"}) {
     const std::string in = write("p.csv", "0,0\n" + scale + "," + scale + "\n2" + scale.substr(1) + ",0\n");
     const Result r = run({"sample", "--in", in, "--count", "9"});
     ASSERT_EQ(r.status, 0) << scale << ": " << r.err;
     EXPECT_EQ(r.out.find("nan"), std::string::npos);
     EXPECT_EQ(r.out.find("inf"), std::string::npos);
   }
-  // At 1e-300 the chord-length coefficients a3 ~ 1/h^2 overflow a double: a clear error.
+  // At 1e-300 the chord-length coefficients a3 ~ 1/h^2 overflow a double, at 1e300 they
+  // underflow (the cubic would miss its data): a clear error either way.
   const Result tiny = run({"sample", "--in", write("t.csv", "0,0\n1e-300,1e-300\n2e-300,0\n"), "--count", "3"});
   expect_one_line_error(tiny, 1, "overflow");
+  const Result huge = run({"sample", "--in", write("h.csv", "0,0\n1e300,1e300\n2e300,0\n"), "--count", "3"});
+  expect_one_line_error(huge, 1, "cannot be represented in double at this magnitude");
 }
 
 TEST_F(Cli, BadUsageExitsTwo) {

@@ -51,6 +51,7 @@ class PathIntegral {
   std::vector<double> piece_t_;
   std::vector<double> piece_end_t_;
   std::vector<double> piece_value_;
+  std::size_t piece_budget_ = 0;  // most pieces the adaptive split may make
 };
 
 /// Arc lengths s_1 = 0 <= ... <= s_M = path length at which the integral reaches

@@ -8,7 +8,7 @@
 #include "splinepace/error.hpp"
 #include "splinepace/expr/expression.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+FUZZ_TARGET(expressions) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   using splinepace::Error;
   try {

@@ -10,7 +10,7 @@
 
 using namespace splinepace;
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+FUZZ_TARGET(fit_place) {
   fuzz::Bytes in(data, size);
   FitOptions<2> opt;
   const uint8_t o = in.byte();
@@ -33,6 +33,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (std::size_t k = 0; k < samples.size(); ++k) {
       fuzz::require(all_finite(samples[k].point) && std::isfinite(samples[k].s), "sample not finite");
       fuzz::require(k == 0 || samples[k].s >= samples[k - 1].s - 1e-9 * L, "arc length decreases");
+      // The arc length at the sample, measured again from the table, is the target.
+      const double s = table.length_at(SegmentParam{samples[k].segment, samples[k].t});
+      fuzz::require(std::fabs(s - samples[k].target) <= 1e-9 * L, "sample off its target");
     }
     fuzz::require(samples.back().point == spline.path_end_point(), "last sample is not P_n");
     try {

@@ -11,7 +11,7 @@
 #include "splinepace/io/numbers.hpp"
 #include "splinepace/io/points.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+FUZZ_TARGET(readers) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   using splinepace::Error;
   try {

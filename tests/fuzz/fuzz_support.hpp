@@ -9,6 +9,14 @@
 #include <cstdlib>
 #include <cstring>
 
+// A target is libFuzzer's entry point, or, in the regression test that replays the corpora
+// and every input a run once found (tests/fuzz/regressions), a plain function.
+#ifdef SPLINEPACE_FUZZ_REGRESSION
+#define FUZZ_TARGET(name) int fuzz_##name(const uint8_t* data, size_t size)
+#else
+#define FUZZ_TARGET(name) extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+#endif
+
 namespace fuzz {
 
 /// Fails the run: libFuzzer records the input as a crash.
