@@ -72,6 +72,7 @@ add_library(splinepace_io
   io/src/svg_plot.cpp
   io/src/text.cpp)
 add_library(splinepace::io ALIAS splinepace_io)
+set_target_properties(splinepace_io PROPERTIES EXPORT_NAME io)
 target_include_directories(splinepace_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -85,6 +86,7 @@ add_library(splinepace_expr
   expr/src/expression.cpp
   expr/src/speed_expression.cpp)
 add_library(splinepace::expr ALIAS splinepace_expr)
+set_target_properties(splinepace_expr PROPERTIES EXPORT_NAME expr)
 target_include_directories(splinepace_expr PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/expr/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -103,6 +105,30 @@ if(SPLINEPACE_BUILD_CLI)
   set_target_properties(splinepace_cli PROPERTIES OUTPUT_NAME splinepace)
   target_link_libraries(splinepace_cli PRIVATE splinepace_io splinepace_expr CLI11::CLI11 splinepace_warnings)
 endif()
+
+# ---- install: libraries, headers, the command, a CMake package and a pkg-config file ---------
+include(CMakePackageConfigHelpers)
+install(TARGETS splinepace splinepace_io splinepace_expr EXPORT splinepaceTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/splinepace io/include/splinepace expr/include/splinepace
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(SPLINEPACE_BUILD_CLI)
+  install(TARGETS splinepace_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+set(SPLINEPACE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/splinepace)
+install(EXPORT splinepaceTargets NAMESPACE splinepace:: DESTINATION ${SPLINEPACE_CMAKE_DIR})
+configure_package_config_file(cmake/splinepaceConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/splinepaceConfig.cmake"
+                              INSTALL_DESTINATION ${SPLINEPACE_CMAKE_DIR})
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/splinepaceConfigVersion.cmake"
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/splinepaceConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/splinepaceConfigVersion.cmake"
+        DESTINATION ${SPLINEPACE_CMAKE_DIR})
+# Relocatable: the prefix is found from the .pc file's own place, so `cmake --install --prefix`
+# anywhere works.
+file(RELATIVE_PATH SPLINEPACE_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" SPLINEPACE_PC_TO_PREFIX "${SPLINEPACE_PC_TO_PREFIX}")
+configure_file(cmake/splinepace.pc.in "${CMAKE_CURRENT_BINARY_DIR}/splinepace.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/splinepace.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(SPLINEPACE_BUILD_TESTS)
   enable_testing()

@@ -44,3 +44,10 @@ target_compile_definitions(splinepace_fuzz_regressions PRIVATE SPLINEPACE_FUZZ_R
 target_link_libraries(splinepace_fuzz_regressions PRIVATE splinepace splinepace_io splinepace_expr GTest::gtest
                                                           GTest::gtest_main splinepace_warnings)
 gtest_discover_tests(splinepace_fuzz_regressions DISCOVERY_TIMEOUT 60)
+
+# An installed splinepace used from another project (find_package and pkg-config).
+add_test(NAME InstallAndConsume
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DCXX=${CMAKE_CXX_COMPILER}
+                 -DSANITIZE=${SPLINEPACE_SANITIZE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
