@@ -9,8 +9,14 @@ option(SPLINEPACE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SPLINEPACE_NATIVE "Optimize for this machine's processor (-march=native)" OFF)
 set(SPLINEPACE_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 option(SPLINEPACE_FUZZ "Build the libFuzzer targets (needs clang; see scripts/fuzz)" OFF)
+option(SPLINEPACE_BUILD_PYTHON "Build the Python module (pybind11, NumPy)" ${PROJECT_IS_TOP_LEVEL})
 
 include(GNUInstallDirs)
+if(SPLINEPACE_BUILD_TESTS)
+  enable_testing()
+endif()
+# The libraries also go into the Python module (a shared object).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -130,8 +136,17 @@ string(REGEX REPLACE "/$" "" SPLINEPACE_PC_TO_PREFIX "${SPLINEPACE_PC_TO_PREFIX}
 configure_file(cmake/splinepace.pc.in "${CMAKE_CURRENT_BINARY_DIR}/splinepace.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/splinepace.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+if(SPLINEPACE_BUILD_PYTHON)
+  # Debian's interpreter, which has NumPy; another python3 may come first on PATH.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module REQUIRED)
+  set(PYBIND11_FINDPYTHON ON)
+  add_subdirectory(python)
+endif()
+
 if(SPLINEPACE_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 

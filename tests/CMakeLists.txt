@@ -49,5 +49,5 @@ gtest_discover_tests(splinepace_fuzz_regressions DISCOVERY_TIMEOUT 60)
 add_test(NAME InstallAndConsume
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DCXX=${CMAKE_CXX_COMPILER}
-                 -DSANITIZE=${SPLINEPACE_SANITIZE}
+                 -DSANITIZE=${SPLINEPACE_SANITIZE} -DPYTHON=$<$<BOOL:${SPLINEPACE_BUILD_PYTHON}>:${Python3_EXECUTABLE}>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)

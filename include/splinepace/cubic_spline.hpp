@@ -80,6 +80,7 @@ struct SegmentParam {
 template <int D>
 class CubicSpline {
  public:
+  static constexpr int dimension = D;
   /// All segments, the run-out segment of an additional point included (it is last).
   std::span<const Segment<D>> segments() const { return segments_; }
   /// Segments from P_1 to P_n, the range that samples cover (excludes the run-out).

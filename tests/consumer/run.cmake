@@ -32,3 +32,13 @@ endif()
 separate_arguments(flags UNIX_COMMAND "${flags}")
 run(${CXX} ${extra} "${SOURCE_DIR}/main.cpp" -o "${WORK_DIR}/consumer_pc" ${flags})
 run("${WORK_DIR}/consumer_pc")
+
+# The Python module, from the same prefix, in Debian's interpreter.
+if(PYTHON)
+  file(GLOB_RECURSE init "${prefix}/__init__.py")
+  list(GET init 0 init)
+  get_filename_component(pkg "${init}" DIRECTORY)
+  get_filename_component(site "${pkg}" DIRECTORY)
+  set(ENV{PYTHONPATH} "${site}")
+  run(${PYTHON} -c "import splinepace as sp; print('python', sp.__version__, sp.fit([[0, 0], [1, 2], [3, 1]]).length)")
+endif()

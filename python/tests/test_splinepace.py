@@ -1,0 +1,95 @@
+"""Tests of the Python module against properties the C++ tests also check."""
+import math
+import os
+
+import numpy as np
+import pytest
+
+import splinepace as sp
+
+
+def figure8():
+    path = os.path.join(os.environ.get("SPLINEPACE_EXAMPLES_DIR", "examples"), "figure8.csv")
+    with open(path) as f:
+        rows = [line.split(",") for line in f if line.strip() and not line.startswith("#") and line[0] not in "xy"]
+    return np.array(rows, dtype=float)
+
+
+def test_figure_eight_constant_speed():
+    spline = sp.fit(figure8(), extra="last")
+    assert spline.dimension == 2 and spline.segments == 18
+    assert spline.length == pytest.approx(609.4715014447673, rel=1e-12)
+    out = sp.sample(spline, rule="uniform", count=41)
+    assert out["x"].shape == (41,) and out["k"][-1] == 41
+    assert out["x"][-1] == 0.0 and out["y"][-1] == 0.0  # exactly P19
+    np.testing.assert_allclose(np.diff(out["s"]), spline.length / 40, rtol=1e-12)
+    assert math.hypot(out["x"][20], out["y"][20]) == pytest.approx(4.487e-4, rel=1e-3)
+    assert out["summary"]["length"] == spline.length
+
+
+def test_points_are_fitted_with_the_given_options():
+    out = sp.sample(figure8(), extra="last", count=5)
+    assert out["summary"]["length"] == pytest.approx(609.4715014447673, rel=1e-12)
+
+
+def test_paper_method_reproduces_the_notes():
+    out = sp.sample(figure8(), extra="last", count=41, method="paper")
+    s = out["summary"]
+    assert s["max_rel_spacing_error"] == pytest.approx(0.785, rel=0.01)
+    assert s["rms_rel_spacing_error"] == pytest.approx(0.175, rel=0.01)
+    assert math.hypot(out["x"][20], out["y"][20]) == pytest.approx(0.527, rel=0.01)
+
+
+def test_spline_evaluation_and_arc_length_inverse():
+    spline = sp.fit(figure8(), extra="last")
+    tau = np.linspace(0, spline.tau_end, 7)
+    pts = spline.evaluate(tau)
+    assert pts.shape == (7, 2)
+    np.testing.assert_allclose(spline.tau(spline.s(tau)), tau, atol=1e-9)
+    d = spline.derivative(tau, order=1)
+    assert np.all(np.linalg.norm(d, axis=1) > 0)
+
+
+def test_rules():
+    spline = sp.fit(figure8(), extra="last")
+    L = spline.length
+    a = sp.sample(spline, rule="accel", count=21)
+    np.testing.assert_allclose(a["s"] / L, (np.arange(21) / 20) ** 2, atol=1e-10)
+    e = sp.sample(spline, rule="ease", ease="ease-in-out", count=11)
+    np.testing.assert_allclose(e["s"] / L, sp.ease("ease-in-out", np.arange(11) / 10), atol=1e-10)
+    c = sp.sample(spline, rule="curvature", count=41)
+    assert math.hypot(c["x"][20], c["y"][20]) == pytest.approx(7.3, abs=0.075)
+    d = [abs(math.cos(math.pi * i / 21)) for i in range(1, 43)]
+    i1 = sp.sample(spline, rule="increments", increments=d)
+    i2 = sp.sample(spline, rule="increments", increments_expr="abs(cos(pi*i/21))", count=43)
+    np.testing.assert_allclose(i1["s"], i2["s"], atol=1e-9)
+    p = sp.sample(spline, rule="positions", positions=sp.increments_positions(d))
+    np.testing.assert_allclose(p["s"], i1["s"], atol=1e-9)
+
+
+def test_a_python_speed_function_works_like_the_expression():
+    spline = sp.fit(figure8(), extra="last")
+    by_text = sp.sample(spline, rule="speed", speed="1/(1+10*kappa)", count=21)
+    by_function = sp.sample(spline, rule="speed", speed=lambda p: 1 / (1 + 10 * p.kappa), count=21)
+    np.testing.assert_allclose(by_text["s"], by_function["s"], rtol=1e-12)
+
+
+def test_three_dimensions():
+    pts = np.array([[0, 0, 0], [1, 1, 0], [2, 0, 1], [3, 1, 1]], dtype=float)
+    out = sp.sample(pts, count=5)
+    assert "z" in out and out["summary"]["dimension"] == 3
+    with pytest.raises(sp.Error, match="planar"):
+        sp.sample(pts, count=5, method="paper")
+
+
+def test_errors_are_value_errors_with_the_library_message():
+    with pytest.raises(sp.Error, match="coincide"):
+        sp.fit(np.array([[0, 0], [1, 1], [1, 1]]))
+    with pytest.raises(ValueError):
+        sp.sample(figure8(), count=1)
+    with pytest.raises(sp.Error, match="unknown option"):
+        sp.sample(figure8(), count=5, bogus=1)
+    with pytest.raises(sp.Error, match="the speed is 0"):
+        sp.sample(figure8(), rule="speed", speed=lambda p: p.x, count=5)
+    with pytest.raises(sp.Error, match="shape"):
+        sp.fit(np.zeros((3, 4)))
