@@ -126,6 +126,7 @@ class CubicSpline {
 
 /// Fits the spline in O(n).
 /// @param points the data P_1..P_n (with the additional point last when extra == last).
+/// @param options parameterization, end condition, tangents and the additional point.
 /// @throws Error too_few_points, non_finite_input, coincident_points (naming the indices),
 ///         invalid_argument (options that do not fit together, e.g. clamped without
 ///         tangents, an additional point on a closed curve).

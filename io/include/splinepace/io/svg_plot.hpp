@@ -51,7 +51,7 @@ struct Panel {
 struct Figure {
   double width = 600, height = 450;
   std::vector<Panel> panels;
-  std::string extra_svg;  ///< appended inside <svg> (animations)
+  std::string extra_svg;  ///< appended inside the svg element (animations)
 };
 
 /// The SVG document.
