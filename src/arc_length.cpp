@@ -34,7 +34,8 @@ struct PanelBuilder {
     const double mid = 0.5 * (a + b);
     const double halves = gauss_arc_length(seg, a, mid) + gauss_arc_length(seg, mid, b);
     const double err = std::fabs(whole - halves);
-    const bool resolved = err <= tol * (b - a) / seg.h || err <= 4 * DBL_EPSILON * halves;
+    // (b - a) / h first: tol * (b - a) overflows for coordinates beyond ~1e150.
+    const bool resolved = err <= tol * ((b - a) / seg.h) || err <= 4 * DBL_EPSILON * halves;
     // The depth and panel budgets only bound pathological input; smooth or cusped
     // segments resolve far earlier.
     if (resolved || depth >= 60 || starts.size() >= 4096 || !(mid > a && mid < b)) {
