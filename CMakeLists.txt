@@ -50,6 +50,7 @@ add_library(splinepace
   src/arc_length.cpp
   src/cubic_spline.cpp
   src/easing.cpp
+  src/fast_placement.cpp
   src/curvature_rule.cpp
   src/implicit.cpp
   src/measures.cpp

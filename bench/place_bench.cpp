@@ -5,6 +5,7 @@
 #include "bench_curves.hpp"
 #include "splinepace/arc_length.hpp"
 #include "splinepace/cubic_spline.hpp"
+#include "splinepace/fast_placement.hpp"
 #include "splinepace/placement.hpp"
 #include "splinepace/rules.hpp"
 
@@ -31,3 +32,41 @@ BENCHMARK(BM_PlaceUniformExact)
     ->Args({10000, 100000})
     ->Args({10000, 10000})
     ->Unit(benchmark::kMillisecond);
+
+// The fast method at 1e-6 of the ideal step: the build, then the placement.
+static void BM_PlaceUniformFast(benchmark::State& state) {
+  const auto pts = bench::random_walk(static_cast<std::size_t>(state.range(0)));
+  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
+  const splinepace::ArcLengthTable<2> table(spline);
+  const auto count = static_cast<std::size_t>(state.range(1));
+  const double length = table.path_length();
+  const splinepace::FastInverse<2> inverse(table, 1e-6 * length / static_cast<double>(count - 1));
+  for (auto _ : state) {
+    splinepace::FastPlacer<2> placer(inverse);
+    double sink = 0;
+    for (std::size_t k = 1; k <= count; ++k) sink += placer.place(splinepace::uniform_target(k, count, length)).point[0];
+    benchmark::DoNotOptimize(sink);
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(count));
+  state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(count),
+                                                       benchmark::Counter::kIsIterationInvariantRate |
+                                                           benchmark::Counter::kInvert);
+  state.counters["pieces"] = static_cast<double>(inverse.piece_count());
+  state.counters["bound_over_step"] = inverse.error_bound() / (length / static_cast<double>(count - 1));
+}
+BENCHMARK(BM_PlaceUniformFast)->Args({10000, 1000000})->Args({10000, 100000})->Unit(benchmark::kMillisecond);
+
+static void BM_FastBuild(benchmark::State& state) {
+  const auto pts = bench::random_walk(static_cast<std::size_t>(state.range(0)));
+  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
+  const splinepace::ArcLengthTable<2> table(spline);
+  const double tol = 1e-6 * table.path_length() / 1e6;
+  for (auto _ : state) {
+    splinepace::FastInverse<2> inverse(table, tol);
+    benchmark::DoNotOptimize(inverse.error_bound());
+  }
+  state.counters["ns_per_segment"] = benchmark::Counter(static_cast<double>(state.range(0) - 1),
+                                                        benchmark::Counter::kIsIterationInvariantRate |
+                                                            benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FastBuild)->Arg(10000)->Unit(benchmark::kMillisecond);

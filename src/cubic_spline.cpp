@@ -154,6 +154,11 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
   std::vector<Vec<D>> p(input.begin(), input.end());
   double scale = 0.0;
   for (const auto& q : p) scale = std::max(scale, max_abs(q));
+  // Subnormal data has lost its relative precision (and every difference of it does): refuse
+  // it rather than compute with noise. Found by fuzzing.
+  if (scale < 1e-290)
+    throw Error(ErrorCode::degenerate_geometry,
+                "every coordinate is below 1e-290 in magnitude: too small to compute with in double; rescale the data");
   const double coincident = coincidence_ulps * DBL_EPSILON * scale;
   if (opt.extra == ExtraPoint::reflect) p.push_back(p.back() * 2.0 - p[p.size() - 2]);
   if (periodic) {

@@ -6,6 +6,7 @@ add_executable(splinepace_tests
   cubic_spline_test.cpp
   curvature_rule_test.cpp
   easing_test.cpp
+  fast_placement_test.cpp
   expr_test.cpp
   motion_test.cpp
   implicit_test.cpp

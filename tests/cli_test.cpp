@@ -142,10 +142,10 @@ TEST_F(Cli, HugeAndTinyCoordinatesGiveFiniteOutputOrAClearError) {
     EXPECT_EQ(r.out.find("nan"), std::string::npos);
     EXPECT_EQ(r.out.find("inf"), std::string::npos);
   }
-  // At 1e-300 the chord-length coefficients a3 ~ 1/h^2 overflow a double, at 1e300 they
+  // Below 1e-290 the data is subnormal (and a3 ~ 1/h^2 would overflow), at 1e300 the coefficients
   // underflow (the cubic would miss its data): a clear error either way.
   const Result tiny = run({"sample", "--in", write("t.csv", "0,0\n1e-300,1e-300\n2e-300,0\n"), "--count", "3"});
-  expect_one_line_error(tiny, 1, "overflow");
+  expect_one_line_error(tiny, 1, "too small to compute with in double; rescale the data");
   const Result huge = run({"sample", "--in", write("h.csv", "0,0\n1e300,1e300\n2e300,0\n"), "--count", "3"});
   expect_one_line_error(huge, 1, "cannot be represented in double at this magnitude");
 }
@@ -636,4 +636,21 @@ TEST_F(Cli, FigureSvgsParseHoldTheirMarkersAndRender) {
                         "planar curves only");
   expect_one_line_error(run({"sample", "--in", figure8(), "--count", "200000", "--svg", path("x.svg")}), 2,
                         "at most 100000 samples");
+}
+
+TEST_F(Cli, FastMethodStaysWithinItsCertifiedBound) {
+  for (const std::string tol : {"1e-6", "1e-3"}) {
+    const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--count", "2001", "--method", "fast",
+                          "--tolerance", tol, "--format", "json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    const double L = j["summary"]["length"].get<double>(), step = L / 2000;
+    const double bound = j["summary"]["fast"]["error_bound"].get<double>();
+    EXPECT_LE(bound, std::stod(tol) * step);
+    // s is the exact arc length of each placed sample, L its target.
+    for (const auto& s : j["samples"]) EXPECT_LE(std::fabs(s["s"].get<double>() - s["L"].get<double>()), bound + 1e-12 * L);
+    EXPECT_EQ(j["samples"][2000]["x"], 0.0);
+  }
+  expect_one_line_error(run({"sample", "--in", figure8(), "--count", "5", "--method", "fast", "--tolerance", "0"}), 2,
+                        "--tolerance");
 }

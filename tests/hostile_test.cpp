@@ -102,7 +102,7 @@ std::vector<Case> cases() {
       {"points at 1e300 (chord length)", sample, "1e300,1e300\n2e300,3e300\n4e300,1e300\n", 1, "rescale the data"},
       {"points at 1e300 (uniform parameter)", with(sample, {"--param", "uniform"}), "1e300,1e300\n2e300,3e300\n4e300,1e300\n",
        0, "k,segment"},
-      {"points at 1e-300", sample, "1e-300,1e-300\n2e-300,3e-300\n4e-300,1e-300\n", 1, "overflow; rescale the data"},
+      {"points at 1e-300", sample, "1e-300,1e-300\n2e-300,3e-300\n4e-300,1e-300\n", 1, "too small to compute with"},
       {"two points with periodic ends", with(sample, {"--end", "periodic"}), "0,0\n1,1\n", 1, "at least 3 distinct"},
       {"closed curve, last point 1e-13 off the first", with(sample, {"--end", "periodic"}), circle(12, 1.0, 1e-13), 0,
        "\n11,12,"},

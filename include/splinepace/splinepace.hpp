@@ -6,6 +6,7 @@
 #include "splinepace/curvature_rule.hpp"
 #include "splinepace/easing.hpp"
 #include "splinepace/error.hpp"
+#include "splinepace/fast_placement.hpp"
 #include "splinepace/implicit.hpp"
 #include "splinepace/measures.hpp"
 #include "splinepace/motion.hpp"

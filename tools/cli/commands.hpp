@@ -24,6 +24,7 @@ struct SampleArgs {
   std::string rule = "uniform";
   std::string count;
   std::string method = "exact";
+  double tolerance = 1e-6;  // fast: bound on |s - L| relative to the ideal step
   bool summary_only = false;
   // Rule parameters.
   std::string increments;       // increments: d_1..d_{M-1}, one per line

@@ -322,10 +322,27 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
 
   t0 = Clock::now();
   ExactPlacer<D> placer(table);
+  // --method fast: the certified polynomial inverse; its samples' s is then measured exactly.
+  const bool fast = a.method == "fast";
+  const double step = length / static_cast<double>(count - 1);
+  std::optional<FastInverse<D>> inverse;
+  double t_fast_build = 0.0;
+  if (fast) {
+    const auto tb = Clock::now();
+    inverse.emplace(table, a.tolerance * step);
+    t_fast_build = ms_since(tb);
+  }
+  std::optional<FastPlacer<D>> fast_placer;
+  if (inverse) fast_placer.emplace(*inverse);
   double max_abs_error = 0.0;
   auto produce = [&](std::size_t k, Sample<D>& s, io::SampleExtras<D>& x) {
     const Placement p = locate_target(fraction(k - 1), k - 1, count, plan.laps, length, spline.closed());
-    s = placer.place(p.within);
+    if (fast) {
+      s = fast_placer->place(p.within);
+      s.s = table.length_at(SegmentParam{s.segment, s.t});
+    } else {
+      s = placer.place(p.within);
+    }
     max_abs_error = std::max(max_abs_error, std::fabs(s.s - s.target));
     x.lap = p.lap;
     if (p.travelled != p.within) {  // distances travelled, cumulative over laps (or before the start)
@@ -349,7 +366,13 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
   auto summary = [&] {
     nlohmann::json j = spline_summary(data, sa, spline);
     j["rule"] = rule_summary(a, plan);
-    j["method"] = "exact";
+    j["method"] = a.method;
+    if (fast)
+      j["fast"] = {{"tolerance_rel_step", a.tolerance},
+                   {"error_bound", inverse->error_bound()},
+                   {"error_bound_rel_step", inverse->error_bound() / step},
+                   {"pieces", inverse->piece_count()},
+                   {"build_ms", t_fast_build}};
     j["count"] = count;
     j["length"] = length;
     if (plan.laps > 1) j["laps"] = plan.laps;
@@ -483,8 +506,12 @@ void add_sample_options(CLI::App& cmd, SampleArgs& a) {
   cmd.add_option("--fps", a.fps, "time axis: frames per second F (M = round(D F) + 1 with --duration)");
   cmd.add_option("--laps", a.laps, "closed paths: run the rule over N times the loop (adds a lap column)");
   cmd.add_option("--method", a.method,
-                 "realization: exact (to rounding, default) or paper (the paper's sample method 2, 2D)")
-      ->check(CLI::IsMember({"exact", "paper"}));
+                 "realization: exact (to rounding, default), paper (the paper's sample method 2, 2D) or fast "
+                 "(a polynomial inverse with a certified bound, --tolerance)")
+      ->check(CLI::IsMember({"exact", "paper", "fast"}));
+  cmd.add_option("--tolerance", a.tolerance,
+                 "fast: the certified bound on |s - L| as a fraction of the ideal step L/(M-1) (default 1e-6)")
+      ->check(CLI::Range(1e-15, 1.0));
   cmd.add_option("--m1", a.m1, "paper axis: sample method 1 points per segment (default 9)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
   cmd.add_option("--length", a.length, "paper: length axis poly (default) or exact")->check(CLI::IsMember({"poly", "exact"}));

@@ -1,0 +1,80 @@
+// Method::fast: the inverse arc length t(s) approximated once, per piece of the path, by a
+// polynomial in s, with an error bound that is checked at build time; then placing a sample is
+// one polynomial and one cubic evaluation, with no root finding.
+//
+// Build. Each arc-length panel (arc_length.hpp: the speed is smooth on it, so t(s) is too) is a
+// piece to start with. On a piece [s0, s1], t(s) is interpolated at the 8 Chebyshev points of
+// the first kind; the node values come from an exact inversion (Newton on the panel's 8-point
+// Gauss–Legendre arc length, to rounding). The interpolant is kept in the power basis of
+// u = (2 s - s0 - s1)/(s1 - s0) in [-1, 1] (degree 7: one cache line per piece, Horner's rule).
+// Its error is then measured, not assumed: at the 9 points between and beyond the nodes (where
+// a Chebyshev interpolant's error peaks), the exact arc length of the approximated parameter
+// is compared with the requested one. The piece's bound is twice the largest measured error
+// plus the size of its last two Chebyshev coefficients times the largest speed (the tail
+// estimate); a piece whose bound exceeds the tolerance is split in two and rebuilt.
+//
+// The tolerance is absolute, in arc length: for M samples over length L at 1e-6 of the ideal
+// step, 1e-6 L/(M - 1). error_bound() reports the largest bound over all pieces.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "splinepace/arc_length.hpp"
+#include "splinepace/placement.hpp"
+
+namespace splinepace {
+
+template <int D>
+class FastInverse {
+ public:
+  /// Holds a pointer to the table: the table (and its spline) must outlive this.
+  /// @throws Error (invalid_argument) unless tolerance > 0 and finite.
+  FastInverse(const ArcLengthTable<D>& table, double tolerance);
+
+  const ArcLengthTable<D>& table() const { return *table_; }
+  double tolerance() const { return tolerance_; }
+  /// The largest certified error |s(t(s)) - s| over the path (arc-length units).
+  double error_bound() const { return bound_; }
+  std::size_t piece_count() const { return start_.size(); }
+
+  /// The piece holding arc length s (the last for the path length).
+  std::size_t piece_of(double s) const;
+  /// t(s) on piece p (the caller guarantees s lies in it).
+  double param(std::size_t p, double s) const {
+    const double u = (s - mid_[p]) * inv_half_[p];
+    const double* c = coeff_[p].data();
+    return ((((((c[7] * u + c[6]) * u + c[5]) * u + c[4]) * u + c[3]) * u + c[2]) * u + c[1]) * u + c[0];
+  }
+  std::size_t segment(std::size_t p) const { return segment_[p]; }
+  double piece_start(std::size_t p) const { return start_[p]; }
+  double piece_end(std::size_t p) const { return p + 1 < start_.size() ? start_[p + 1] : end_; }
+
+ private:
+  void build_piece(std::size_t segment, double t0, double t1, double s0, double s1, int depth);
+
+  const ArcLengthTable<D>* table_;
+  double tolerance_;
+  double bound_ = 0.0;
+  double end_ = 0.0;
+  std::vector<double> start_, mid_, inv_half_;
+  std::vector<std::size_t> segment_;
+  std::vector<std::array<double, 8>> coeff_;
+};
+
+/// Places targets with a FastInverse, marching through its pieces; s in the result is the
+/// target (the exact arc length is within error_bound() of it).
+template <int D>
+class FastPlacer {
+ public:
+  explicit FastPlacer(const FastInverse<D>& inverse) : inverse_(&inverse) {}
+  /// @throws Error (invalid_argument) for a target outside [0, path length] or not finite.
+  Sample<D> place(double target);
+
+ private:
+  const FastInverse<D>* inverse_;
+  std::size_t piece_ = 0;
+};
+
+}  // namespace splinepace

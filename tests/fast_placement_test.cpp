@@ -1,0 +1,71 @@
+#include "splinepace/fast_placement.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "reference.hpp"
+#include "splinepace/error.hpp"
+#include "splinepace/rules.hpp"
+#include "test_support.hpp"
+
+using namespace splinepace;
+
+namespace {
+
+/// Places M uniform targets with the fast method at `relative` of the ideal step and checks,
+/// with the exact arc length of each result, that every sample is within the reported bound,
+/// and the bound within the tolerance.
+template <int D>
+void check(const CubicSpline<D>& spline, std::size_t m, double relative) {
+  const ArcLengthTable<D> table(spline);
+  const double L = table.path_length(), step = L / static_cast<double>(m - 1);
+  const FastInverse<D> inverse(table, relative * step);
+  EXPECT_LE(inverse.error_bound(), relative * step);
+  FastPlacer<D> placer(inverse);
+  double worst = 0.0;
+  for (std::size_t k = 1; k <= m; ++k) {
+    const Sample<D> s = placer.place(uniform_target(k, m, L));
+    const double exact = table.length_at(SegmentParam{s.segment, s.t});
+    worst = std::max(worst, std::fabs(exact - s.target));
+  }
+  // The bound is certified by measurement at build time, with a factor of 2 and the tail:
+  // the true error stays below it (and rounding of s itself, a few ulps of L).
+  EXPECT_LE(worst, inverse.error_bound() + 8 * DBL_EPSILON * L);
+  EXPECT_EQ(placer.place(L).point, spline.path_end_point());
+  EXPECT_EQ(placer.place(0.0).point, spline.points()[0]);
+}
+
+}  // namespace
+
+TEST(FastPlacement, RandomCurvesStayWithinTheCertifiedBound) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const auto s2 = fit_cubic_spline<2>(test::to_vecs<2>(reference::random_walk(200, 2, seed)), {});
+    check(s2, 20000, 1e-6);
+    check(s2, 2000, 1e-9);
+    const auto s3 = fit_cubic_spline<3>(test::to_vecs<3>(reference::random_walk(100, 3, seed)), {});
+    check(s3, 10000, 1e-6);
+  }
+}
+
+TEST(FastPlacement, FigureEightAndOptions) {
+  FitOptions<2> o;
+  o.extra = ExtraPoint::last;
+  check(fit_cubic_spline<2>(test::figure8(), o), 41, 1e-6);
+  o.extra = ExtraPoint::none;
+  o.end = EndCondition::periodic;
+  check(fit_cubic_spline<2>(test::figure8(), o), 1000, 1e-3);
+  o.parameterization = Parameterization::uniform;
+  check(fit_cubic_spline<2>(test::figure8(), o), 1000, 1e-6);
+}
+
+TEST(FastPlacement, RejectsBadTolerancesAndTargets) {
+  const auto spline = fit_cubic_spline<2>(test::figure8(), {});
+  const ArcLengthTable<2> table(spline);
+  EXPECT_THROW(FastInverse<2>(table, 0.0), Error);
+  EXPECT_THROW(FastInverse<2>(table, NAN), Error);
+  const FastInverse<2> inverse(table, 1e-3);
+  FastPlacer<2> placer(inverse);
+  EXPECT_THROW(placer.place(-1.0), Error);
+  EXPECT_THROW(placer.place(2 * table.path_length()), Error);
+}
