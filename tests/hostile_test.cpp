@@ -45,6 +45,18 @@ std::vector<std::string> with(std::vector<std::string> base, std::vector<std::st
   return base;
 }
 
+/// n points along a wavy line, written briefly (a big but ordinary input).
+std::string many_points(std::size_t n) {
+  std::string out;
+  out.reserve(n * 24);
+  for (std::size_t i = 0; i < n; ++i) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%zu,%.6g\n", i, std::sin(0.001 * static_cast<double>(i)) * 100.0);
+    out += buf;
+  }
+  return out;
+}
+
 std::vector<Case> cases() {
   const std::string line = "0,0\n1,0.5\n3,1.5\n3.5,1.75\n";
   const std::string tri = "0,0\n1,2\n3,1\n4,3\n";
@@ -111,6 +123,16 @@ std::vector<Case> cases() {
        "0,0\n1,2\n2,4\n3,6\n", 0, "\"fallbacks\": 12"},
       {"a cusp inside a segment", sample, "0,0\n1,1\n0,0.0001\n-1,1\n", 0, "k,segment"},
       {"M = 2", {"sample", "--in", "{in}", "--count", "2"}, tri, 0, "2,3,"},
+      {"10^6 points", {"sample", "--in", "{in}", "--count", "3", "--summary-only"}, many_points(1000000), 0,
+       "\"segments\": 999999"},
+      // x = 10t^3 - 15t^2 + 6t, y = 12t(1 - t): a double point at t = 0.113 and 0.887.
+      {"a loop in one segment (a double point of the implicit cubic), exact method",
+       {"sample", "--in", "{in}", "--count", "25", "--end", "clamped", "--start-tangent", "6,12", "--end-tangent", "6,-12"},
+       "0,0\n1,0\n", 0, "25,1,"},
+      {"the same loop under the paper's method, without an additional point",
+       {"sample", "--in", "{in}", "--count", "25", "--end", "clamped", "--start-tangent", "6,12", "--end-tangent", "6,-12",
+        "--method", "paper"},
+       "0,0\n1,0\n", 1, "overran P_n by more than a segment at sample 13; use an additional point"},
       {"increments 1e300 next to 1e-300", {"sample", "--in", "{dir}/tri.csv", "--rule", "increments", "--increments", "{in}"},
        "1e300\n1e-300\n1e300\n", 0, "k,segment"},
       {"speed zero somewhere", with(sample, {"--rule", "speed", "--speed-expr", "x"}), tri, 1, "the speed is 0 at arc length 0"},
