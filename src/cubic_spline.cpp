@@ -154,11 +154,13 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
   std::vector<Vec<D>> p(input.begin(), input.end());
   double scale = 0.0;
   for (const auto& q : p) scale = std::max(scale, max_abs(q));
-  // Subnormal data has lost its relative precision (and every difference of it does): refuse
-  // it rather than compute with noise. Found by fuzzing.
-  if (scale < 1e-290)
+  // The arc length and curvature work with products of derivatives (|P'|^2, P'.P''), which
+  // leave the double range when coordinates leave about 1e-150..1e150 (fuzzing found several
+  // ways): refuse such data rather than compute with overflow or subnormal noise.
+  if (scale < min_coordinate_scale || scale > max_coordinate_scale)
     throw Error(ErrorCode::degenerate_geometry,
-                "every coordinate is below 1e-290 in magnitude: too small to compute with in double; rescale the data");
+                std::string("the largest coordinate is ") + (scale < 1.0 ? "below 1e-150" : "above 1e150") +
+                    " in magnitude, outside the range this library computes in; rescale the data (to coordinates near 1)");
   const double coincident = coincidence_ulps * DBL_EPSILON * scale;
   if (opt.extra == ExtraPoint::reflect) p.push_back(p.back() * 2.0 - p[p.size() - 2]);
   if (periodic) {

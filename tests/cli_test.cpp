@@ -135,7 +135,7 @@ TEST_F(Cli, HostileInputIsRejectedOnOneLine) {
 }
 
 TEST_F(Cli, HugeAndTinyCoordinatesGiveFiniteOutputOrAClearError) {
-  for (std::string scale : {"1e150", "1e-150"}) {
+  for (std::string scale : {"1e149", "1e-150"}) {
     const std::string in = write("p.csv", "0,0\n" + scale + "," + scale + "\n2" + scale.substr(1) + ",0\n");
     const Result r = run({"sample", "--in", in, "--count", "9"});
     ASSERT_EQ(r.status, 0) << scale << ": " << r.err;
@@ -145,9 +145,9 @@ TEST_F(Cli, HugeAndTinyCoordinatesGiveFiniteOutputOrAClearError) {
   // Below 1e-290 the data is subnormal (and a3 ~ 1/h^2 would overflow), at 1e300 the coefficients
   // underflow (the cubic would miss its data): a clear error either way.
   const Result tiny = run({"sample", "--in", write("t.csv", "0,0\n1e-300,1e-300\n2e-300,0\n"), "--count", "3"});
-  expect_one_line_error(tiny, 1, "too small to compute with in double; rescale the data");
+  expect_one_line_error(tiny, 1, "below 1e-150 in magnitude");
   const Result huge = run({"sample", "--in", write("h.csv", "0,0\n1e300,1e300\n2e300,0\n"), "--count", "3"});
-  expect_one_line_error(huge, 1, "cannot be represented in double at this magnitude");
+  expect_one_line_error(huge, 1, "above 1e150 in magnitude");
 }
 
 TEST_F(Cli, BadUsageExitsTwo) {

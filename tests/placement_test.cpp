@@ -128,9 +128,8 @@ TEST(PlaceExact, HugeCoordinatesConvergeToo) {
   // Found by fuzzing: at coordinates ~1e231 a convergence test in absolute units overflowed
   // to inf <= inf and stopped Newton early. Every sample must sit on its target whatever the
   // scale: s measured again from the table, to 1e-12 of L.
-  // Chord length represents curves from about 1e-150 to 1e150 (beyond, fit_cubic_spline refuses);
-  // the uniform parameterization goes further.
-  for (const double scale : {1e-150, 1.0, 1e150}) {
+  // Curves from 1e-150 to 1e150 in every parameterization (beyond, fit_cubic_spline refuses).
+  for (const double scale : {1e-150, 1.0, 3e149}) {
     std::vector<Vec2> pts{{{0, 0}}, {{3.1 * scale, 1e-77 * scale}}, {{0, 0.5 * scale}}, {{-2 * scale, 2 * scale}}};
     FitOptions<2> o;
     o.extra = ExtraPoint::reflect;
@@ -141,12 +140,14 @@ TEST(PlaceExact, HugeCoordinatesConvergeToo) {
     for (const auto& s : samples)
       EXPECT_NEAR(table.length_at(SegmentParam{s.segment, s.t}), s.target, 1e-12 * L) << scale;
     o.parameterization = Parameterization::uniform;
-    pts = {{{0, 0}}, {{3.1e290, 1e-77}}, {{0, 0.5e290}}, {{-2e290, 2e290}}};
-    const auto wide = fit_cubic_spline<2>(pts, o);
-    const ArcLengthTable<2> wide_table(wide);
-    for (const auto& s : place_exact(wide_table, map_to_targets(uniform_positions(65), wide_table.path_length())))
-      EXPECT_NEAR(wide_table.length_at(SegmentParam{s.segment, s.t}), s.target, 1e-12 * wide_table.path_length());
+    const auto uniform = fit_cubic_spline<2>(pts, o);
+    const ArcLengthTable<2> uniform_table(uniform);
+    for (const auto& s : place_exact(uniform_table, map_to_targets(uniform_positions(65), uniform_table.path_length())))
+      EXPECT_NEAR(uniform_table.length_at(SegmentParam{s.segment, s.t}), s.target, 1e-12 * uniform_table.path_length());
   }
-  std::vector<Vec2> huge{{{0, 0}}, {{3.1e231, 0}}, {{0, 0.5e231}}};
-  EXPECT_THROW(fit_cubic_spline<2>(huge), Error);
+  // Beyond 1e150 (or below 1e-150) the data is refused.
+  for (const double scale : {3.1e231, 3.1e-161}) {
+    std::vector<Vec2> out_of_range{{{0, 0}}, {{scale, 0}}, {{0, 0.5 * scale}}};
+    EXPECT_THROW(fit_cubic_spline<2>(out_of_range), Error);
+  }
 }

@@ -144,6 +144,11 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> points, const FitOptions
 /// Two points closer than this (relative to the coordinate scale) count as coincident.
 inline constexpr double coincidence_ulps = 8.0;
 
+/// The largest absolute coordinate of the data must lie in [min_coordinate_scale,
+/// max_coordinate_scale]: products of derivatives stay in the double range there.
+inline constexpr double min_coordinate_scale = 1e-150;
+inline constexpr double max_coordinate_scale = 1e150;
+
 /// A periodic curve's last point within this (relative to the coordinate scale) of its first
 /// is the seam itself: exported closed paths carry rounding, and a closing segment shorter
 /// than this would be noise, not geometry.
