@@ -53,6 +53,7 @@ add_library(splinepace
   src/fast_placement.cpp
   src/curvature_rule.cpp
   src/implicit.cpp
+  src/interpolants.cpp
   src/measures.cpp
   src/motion.cpp
   src/paper_method.cpp
@@ -76,6 +77,7 @@ add_library(splinepace_io
   io/src/numbers.cpp
   io/src/points.cpp
   io/src/samples.cpp
+  io/src/svg_path.cpp
   io/src/svg_plot.cpp
   io/src/text.cpp)
 add_library(splinepace::io ALIAS splinepace_io)
@@ -83,11 +85,12 @@ set_target_properties(splinepace_io PROPERTIES EXPORT_NAME io)
 target_include_directories(splinepace_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 target_link_libraries(splinepace_io PUBLIC splinepace nlohmann_json::nlohmann_json
-                                    PRIVATE $<BUILD_INTERFACE:splinepace_warnings>)
+                                    PRIVATE PkgConfig::TINYXML2 $<BUILD_INTERFACE:splinepace_warnings>)
 
 # ---- expressions (muParser): the speed and increments expressions of the rules ----------------
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 add_library(splinepace_expr
   expr/src/expression.cpp

@@ -263,6 +263,45 @@ Vec<D> CubicSpline<D>::derivative(double tau, int order) const {
 
 template class CubicSpline<2>;
 template class CubicSpline<3>;
+template <int D>
+CubicSpline<D> piecewise_cubic(std::vector<Segment<D>> segments, std::vector<Vec<D>> points, bool closed) {
+  if (segments.empty()) throw Error(ErrorCode::too_few_points, "the path has no segments");
+  if (points.size() != segments.size() + 1)
+    throw Error(ErrorCode::invalid_argument, "piecewise_cubic needs one more point than segments");
+  double scale = 0.0;
+  for (const auto& q : points) {
+    if (!all_finite(q)) throw Error(ErrorCode::non_finite_input, "a point of the path is not finite");
+    scale = std::max(scale, max_abs(q));
+  }
+  if (scale < min_coordinate_scale || scale > max_coordinate_scale)
+    throw Error(ErrorCode::degenerate_geometry,
+                "the largest coordinate is outside 1e-150..1e150 in magnitude; rescale the data");
+  CubicSpline<D> s;
+  s.knots_.resize(segments.size() + 1);
+  s.knots_[0] = 0.0;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const Segment<D>& seg = segments[i];
+    for (const auto& c : seg.a)
+      if (!all_finite(c)) throw Error(ErrorCode::computation_failed, "segment " + std::to_string(i + 1) + " is not finite");
+    if (!(seg.h > 0.0 && std::isfinite(seg.h)))
+      throw Error(ErrorCode::invalid_argument, "segment " + std::to_string(i + 1) + " has no parameter length");
+    if (!(norm(points[i + 1] - points[i]) > 0.0) && !(norm(seg.a[1]) + norm(seg.a[2]) + norm(seg.a[3]) > 0.0))
+      throw Error(ErrorCode::coincident_points, "segment " + std::to_string(i + 1) + " has zero length", i);
+    if (!(norm(seg.position(0.0) - points[i]) <= 1e-9 * scale && norm(seg.position(seg.h) - points[i + 1]) <= 1e-9 * scale))
+      throw Error(ErrorCode::computation_failed,
+                  "segment " + std::to_string(i + 1) + " does not run from its start point to its end point");
+    s.knots_[i + 1] = s.knots_[i] + seg.h;
+  }
+  s.segments_ = std::move(segments);
+  s.points_ = std::move(points);
+  s.path_segments_ = s.segments_.size();
+  s.closed_ = closed;
+  s.scale_ = scale;
+  return s;
+}
+
+template CubicSpline<2> piecewise_cubic<2>(std::vector<Segment<2>>, std::vector<Vec2>, bool);
+template CubicSpline<3> piecewise_cubic<3>(std::vector<Segment<3>>, std::vector<Vec3>, bool);
 template CubicSpline<2> fit_cubic_spline<2>(std::span<const Vec<2>>, const FitOptions<2>&);
 template CubicSpline<3> fit_cubic_spline<3>(std::span<const Vec<3>>, const FitOptions<3>&);
 

@@ -10,6 +10,7 @@ add_executable(splinepace_tests
   expr_test.cpp
   motion_test.cpp
   implicit_test.cpp
+  interpolants_test.cpp
   io_test.cpp
   measures_test.cpp
   paper_method_test.cpp

@@ -654,3 +654,47 @@ TEST_F(Cli, FastMethodStaysWithinItsCertifiedBound) {
   expect_one_line_error(run({"sample", "--in", figure8(), "--count", "5", "--method", "fast", "--tolerance", "0"}), 2,
                         "--tolerance");
 }
+
+TEST_F(Cli, OtherCurvesAndSvgPaths) {
+  // An SVG file: the path picked by id, its group's transform applied exactly.
+  const std::string svg = write("drawing.svg",
+                                "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100\" height=\"100\">\n"
+                                "<g transform=\"translate(10,20) scale(2)\">\n"
+                                "<path id=\"other\" d=\"M 0 0 L 1 1\"/>\n"
+                                "<path id=\"wave\" d=\"M 0 0 C 10 20, 30 20, 40 0 S 70 -20, 80 0\"/>\n"
+                                "</g></svg>\n");
+  const Result r = run({"sample", "--in", svg, "--path-id", "wave", "--count", "9", "--format", "json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["summary"]["curve"], "bezier");
+  EXPECT_EQ(j["summary"]["segments"], 2);
+  EXPECT_EQ(j["samples"][0]["x"], 10.0);   // (0, 0) -> (10, 20)
+  EXPECT_EQ(j["samples"][0]["y"], 20.0);
+  EXPECT_EQ(j["samples"][8]["x"], 170.0);  // (80, 0) -> (170, 20)
+  // The same path as --svg-path data with the transform written out gives the same samples.
+  const Result d = run({"sample", "--svg-path", "M 10 20 C 30 60, 70 60, 90 20 S 150 -20, 170 20", "--count", "9",
+                        "--format", "json"});
+  ASSERT_EQ(d.status, 0) << d.err;
+  const auto k = nlohmann::json::parse(d.out);
+  for (std::size_t i = 0; i < 9; ++i)
+    EXPECT_NEAR(k["samples"][i]["s"].get<double>(), j["samples"][i]["s"].get<double>(), 1e-9);
+  expect_one_line_error(run({"sample", "--in", svg, "--count", "9"}), 2, "choose one with --path-id (other, wave)");
+  expect_one_line_error(run({"sample", "--in", svg, "--path-id", "nope", "--count", "9"}), 2, "no path with id 'nope'");
+  expect_one_line_error(run({"sample", "--svg-path", "M 0 0 A 1 1 0 0 1 2 0", "--count", "3"}), 1, "arcs (A)");
+  // Catmull-Rom and Kochanek-Bartels (TCB columns) under every method.
+  const std::string tcb = write("tcb.csv", "x,y,tension,continuity,bias\n0,0,0,0,0\n1,2,0.5,0,0\n3,1,0,-0.5,0.2\n4,3,0,0,0\n");
+  for (const std::string curve : {"catmull-rom", "kochanek-bartels"})
+    for (const std::string method : {"exact", "fast"}) {
+      const Result c = run({"sample", "--in", tcb, "--curve", curve, "--alpha", "0.5", "--count", "11", "--method", method});
+      ASSERT_EQ(c.status, 0) << curve << " " << method << ": " << c.err;
+      const auto rows = csv_rows(c.out);
+      EXPECT_EQ(rows.back()[4], "4");  // ends on the last point exactly
+      EXPECT_EQ(rows.back()[5], "3");
+    }
+  expect_one_line_error(run({"sample", "--in", tcb, "--curve", "catmull-rom", "--end", "clamped", "--count", "5"}), 2,
+                        "takes --end natural (open) or periodic (closed) only");
+  expect_one_line_error(run({"sample", "--in", figure8(), "--curve", "bezier", "--count", "5"}), 2, "3k + 1 points");
+  ASSERT_EQ(run({"figures", "--out", path("figs")}).status, 0);
+  EXPECT_TRUE(std::filesystem::exists(path("figs/curves.svg")));
+  EXPECT_TRUE(std::filesystem::exists(path("figs/bezier.svg")));
+}

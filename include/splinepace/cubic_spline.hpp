@@ -114,6 +114,8 @@ class CubicSpline {
  private:
   template <int E>
   friend CubicSpline<E> fit_cubic_spline(std::span<const Vec<E>>, const FitOptions<E>&);
+  template <int E>
+  friend CubicSpline<E> piecewise_cubic(std::vector<Segment<E>>, std::vector<Vec<E>>, bool);
 
   std::vector<Segment<D>> segments_;
   std::vector<Vec<D>> points_;
@@ -140,6 +142,15 @@ class CubicSpline {
 ///   splinepace::Vec2 mid = spline.position(spline.path_end() / 2);
 template <int D>
 CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> points, const FitOptions<D>& options = {});
+
+/// A spline from ready segments (Catmull–Rom, Kochanek–Bartels, Bézier paths: interpolants.hpp).
+/// `points` are the segments' end points exactly as given (segments + 1 of them; for a closed
+/// path the last equals the first): the path's ends are these, not polynomial evaluations.
+/// @throws Error (coincident_points) for a segment of zero length, (computation_failed) for a
+///         segment that is not finite or does not reach its end point (to 1e-9 of the scale),
+///         (degenerate_geometry) for coordinates outside the supported range.
+template <int D>
+CubicSpline<D> piecewise_cubic(std::vector<Segment<D>> segments, std::vector<Vec<D>> points, bool closed);
 
 /// Two points closer than this (relative to the coordinate scale) count as coincident.
 inline constexpr double coincidence_ulps = 8.0;

@@ -8,6 +8,7 @@
 #include "splinepace/error.hpp"
 #include "splinepace/fast_placement.hpp"
 #include "splinepace/implicit.hpp"
+#include "splinepace/interpolants.hpp"
 #include "splinepace/measures.hpp"
 #include "splinepace/motion.hpp"
 #include "splinepace/paper_method.hpp"

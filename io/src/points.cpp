@@ -41,9 +41,9 @@ PointData parse_points_csv(std::string_view text, const std::string& source) {
   if (table.rows() == 0) fail(source, "no data points (the input is empty)");
   if (!table.header.empty()) {
     for (const auto& name : table.header)
-      if (name != "x" && name != "y" && name != "z")
+      if (name != "x" && name != "y" && name != "z" && name != "tension" && name != "continuity" && name != "bias")
         fail(source + ":" + std::to_string(table.header_line),
-             "unknown column " + quote_value(name) + "; expected x, y and optionally z");
+             "unknown column " + quote_value(name) + "; expected x, y and optionally z, tension, continuity, bias");
     const std::size_t x = table.column("x"), y = table.column("y"), z = table.column("z");
     if (x == table.columns || y == table.columns)
       fail(source + ":" + std::to_string(table.header_line), "the header must name columns x and y (and optionally z)");
@@ -60,6 +60,13 @@ PointData parse_points_csv(std::string_view text, const std::string& source) {
   out.coords.reserve(table.rows() * cols.size());
   for (std::size_t r = 0; r < table.rows(); ++r)
     for (std::size_t c : cols) out.coords.push_back(table.at(r, c));
+  const std::size_t tc = table.column("tension"), cc = table.column("continuity"), bc = table.column("bias");
+  if (!table.header.empty() && (tc != table.columns || cc != table.columns || bc != table.columns))
+    for (std::size_t r = 0; r < table.rows(); ++r) {
+      out.tension.push_back(tc != table.columns ? table.at(r, tc) : 0.0);
+      out.continuity.push_back(cc != table.columns ? table.at(r, cc) : 0.0);
+      out.bias.push_back(bc != table.columns ? table.at(r, bc) : 0.0);
+    }
   return out;
 }
 

@@ -95,7 +95,7 @@ int Commands::run() {
     return 0;
   }
   const auto t_start = Clock::now();
-  const io::PointData data = io::read_points(spline_.in);
+  const io::PointData data = read_input(spline_);
   const bool three = data.dimension == 3;
   if (sample_->parsed()) return run_sample(data, spline_, sample_args_, t_start);
   if (measure_->parsed())

@@ -16,6 +16,11 @@ struct SplineArgs {
   std::string extra = "none";
   std::string start_tangent;
   std::string end_tangent;
+  std::string curve = "natural";  // natural | catmull-rom | kochanek-bartels | bezier
+  double alpha = 0.5;             // Catmull–Rom and Kochanek–Bartels knot exponent
+  std::string svg_path;           // SVG path data (implies bezier)
+  std::string path_id;            // the path of an SVG file
+  std::optional<std::size_t> subpath;
 };
 
 struct SampleArgs {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "splinepace/io/svg_path.hpp"
 #include "splinepace/io/text.hpp"
 
 namespace splinepace::cli {
@@ -80,7 +81,18 @@ double ms_since(Clock::time_point t0) {
 void usage_error(const std::string& what) { throw Error(ErrorCode::invalid_argument, what); }
 
 void add_spline_options(CLI::App& cmd, SplineArgs& a) {
-  cmd.add_option("--in", a.in, "input points: CSV (x,y[,z]) or JSON {\"points\": [...]}; - for stdin")->required();
+  cmd.add_option("--in", a.in,
+                 "input: points as CSV (x,y[,z][,tension,continuity,bias]) or JSON {\"points\": [...]}, or an SVG "
+                 "file (its path, --path-id); - for stdin");
+  cmd.add_option("--curve", a.curve,
+                 "the interpolant: natural (the paper's spline, default), catmull-rom, kochanek-bartels (TCB from the "
+                 "CSV columns), bezier (a control polygon P0,C,C,P1,... or an SVG path)")
+      ->check(CLI::IsMember({"natural", "catmull-rom", "kochanek-bartels", "bezier"}));
+  cmd.add_option("--alpha", a.alpha, "Catmull-Rom / Kochanek-Bartels knot exponent: 0 uniform, 0.5 centripetal (default), 1 chordal")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd.add_option("--svg-path", a.svg_path, "SVG path data (M, L, H, V, C, S, Q, T, Z) instead of --in; implies bezier");
+  cmd.add_option("--path-id", a.path_id, "the id of the path to use in an SVG --in file");
+  cmd.add_option("--subpath", a.subpath, "the subpath (1-based) of a path with several");
   cmd.add_option("--param", a.param, "parameterization: chord (default, the paper's), centripetal, uniform")
       ->check(CLI::IsMember(keys(kParams)));
   cmd.add_option("--end", a.end, "end condition: natural (default), clamped, periodic, not-a-knot")
@@ -94,13 +106,60 @@ void add_spline_options(CLI::App& cmd, SplineArgs& a) {
 
 template <int D>
 CubicSpline<D> fit_from(const io::PointData& data, const SplineArgs& a) {
-  const FitOptions<D> opt = fit_options<D>(a);
   const std::vector<Vec<D>> pts = data.points<D>();
+  if (a.curve != "natural") {
+    // Other interpolants: open, or closed with --end periodic; no tangents or extra point.
+    if (a.end != "natural" && a.end != "periodic")
+      usage_error("--curve " + a.curve + " takes --end natural (open) or periodic (closed) only");
+    if (a.extra != "none" || !a.start_tangent.empty() || !a.end_tangent.empty())
+      usage_error("--extra and end tangents belong to --curve natural");
+    if (a.param != "chord") usage_error("--param belongs to --curve natural; Catmull-Rom uses --alpha");
+  }
+  const bool closed = a.end == "periodic";
   try {
-    return fit_cubic_spline<D>(pts, opt);
+    if (a.curve == "catmull-rom") return fit_catmull_rom<D>(pts, a.alpha, closed);
+    if (a.curve == "kochanek-bartels") {
+      std::vector<Tcb> tcb;
+      for (std::size_t i = 0; i < data.tension.size(); ++i) tcb.push_back({data.tension[i], data.continuity[i], data.bias[i]});
+      return fit_kochanek_bartels<D>(pts, tcb, a.alpha, closed);
+    }
+    if (a.curve == "bezier") {
+      if (closed) usage_error("--curve bezier closes by itself when the path ends where it starts; leave out --end");
+      const auto segs = bezier_segments<D>(pts);
+      return bezier_path<D>(segs);
+    }
+    return fit_cubic_spline<D>(pts, fit_options<D>(a));
   } catch (const Error& e) {
+    if (e.code() == ErrorCode::invalid_argument) throw;
     rethrow_located(e, data);
   }
+}
+
+io::PointData read_input(SplineArgs& a) {
+  const bool svg_file = a.in.size() > 4 && a.in.compare(a.in.size() - 4, 4, ".svg") == 0;
+  if (!a.svg_path.empty() && !a.in.empty()) usage_error("give --in or --svg-path, not both");
+  if (a.svg_path.empty() && a.in.empty()) usage_error("--in FILE (or --svg-path DATA) is required");
+  if (a.svg_path.empty() && !svg_file) {
+    if (!a.path_id.empty() || a.subpath) usage_error("--path-id and --subpath belong to SVG input");
+    return io::read_points(a.in);
+  }
+  if (a.curve != "natural" && a.curve != "bezier") usage_error("SVG paths are Bézier curves: leave out --curve or use bezier");
+  a.curve = "bezier";
+  const std::vector<BezierSegment<2>> segs = a.svg_path.empty() ? io::read_svg_file_path(a.in, a.path_id, a.subpath)
+                                                                : io::parse_svg_path(a.svg_path, a.subpath);
+  // The control polygon P0, C, C, P1, ... as points, for the same path through fit_from.
+  io::PointData data;
+  data.source = a.svg_path.empty() ? io::display_name(a.in) : "--svg-path";
+  data.dimension = 2;
+  const auto add = [&](const Vec2& p) {
+    data.coords.push_back(p[0]);
+    data.coords.push_back(p[1]);
+    data.lines.push_back(0);
+  };
+  add(segs.front().p[0]);
+  for (const auto& s : segs) add(s.p[1]), add(s.p[2]), add(s.p[3]);
+  if (a.in.empty()) a.in = "--svg-path";
+  return data;
 }
 
 std::size_t parse_count(const std::string& text) {
@@ -137,11 +196,13 @@ void write_json(const std::string& path, const nlohmann::json& doc) {
 
 template <int D>
 nlohmann::json spline_summary(const io::PointData& data, const SplineArgs& a, const CubicSpline<D>& spline) {
-  return {{"input", data.source},       {"dimension", D},
-          {"points", data.size()},       {"segments", spline.path_segment_count()},
-          {"closed", spline.closed()},   {"param", a.param},
-          {"end", a.end},                {"extra", a.extra},
-          {"tau_end", spline.path_end()}};
+  nlohmann::json j{{"input", data.source},       {"dimension", D},
+                   {"points", data.size()},       {"segments", spline.path_segment_count()},
+                   {"closed", spline.closed()},   {"curve", a.curve},
+                   {"end", a.end},                {"tau_end", spline.path_end()}};
+  if (a.curve == "natural") j["param"] = a.param, j["extra"] = a.extra;
+  if (a.curve == "catmull-rom" || a.curve == "kochanek-bartels") j["alpha"] = a.alpha;
+  return j;
 }
 
 template CubicSpline<2> fit_from<2>(const io::PointData&, const SplineArgs&);

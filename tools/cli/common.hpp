@@ -25,6 +25,10 @@ void add_spline_options(CLI::App& cmd, SplineArgs& a);
 template <int D>
 CubicSpline<D> fit_from(const io::PointData& data, const SplineArgs& a);
 
+/// The input: points from --in, or the control polygon of an SVG path (--svg-path, or an
+/// SVG --in file), which sets the curve to bezier.
+io::PointData read_input(SplineArgs& a);
+
 /// --count as a whole number in [2, 10^9]; a usage error otherwise.
 std::size_t parse_count(const std::string& text);
 

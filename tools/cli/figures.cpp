@@ -7,6 +7,7 @@
 #include "plots.hpp"
 #include "splinepace/error.hpp"
 #include "splinepace/io/points.hpp"
+#include "splinepace/io/svg_path.hpp"
 #include "splinepace/io/text.hpp"
 
 namespace splinepace::cli {
@@ -250,6 +251,61 @@ std::string write_figures(const std::string& dir_name, double fps) {
     fig.panels = {p};
     write_text(dir / "errors.svg", io::render_svg(fig));
     write_text(dir / "errors.csv", long_csv(p.axes.series, "k", "relative_error"));
+  }
+  // The other interpolants through the same points, and a Bézier path from SVG path data.
+  {
+    const std::vector<Vec2> p{{{0, 0}}, {{1, 3}}, {{2.2, 3.1}}, {{3, 0.5}}, {{5, 0}}, {{5.5, 2.5}}, {{7, 3}}};
+    io::Figure fig;
+    fig.width = 600;
+    fig.height = 360;
+    io::Panel panel;
+    panel.width = 600;
+    panel.height = 360;
+    panel.axes.title = "The interpolants through the same 7 points";
+    panel.axes.xlabel = "x";
+    panel.axes.ylabel = "y";
+    panel.axes.equal_aspect = true;
+    const auto add = [&](const CubicSpline<2>& c, const std::string& label, const std::string& color, bool dashed) {
+      io::Series line = curve_series(c).front();
+      line.label = label;
+      line.color = color;
+      line.dashed = dashed;
+      panel.axes.series.push_back(line);
+    };
+    add(fit_cubic_spline<2>(p), "natural spline (the paper's)", "#555555", false);
+    add(fit_catmull_rom<2>(p, 0.0), "Catmull-Rom, uniform", "#1f77b4", true);
+    add(fit_catmull_rom<2>(p, 0.5), "Catmull-Rom, centripetal", "#2ca02c", false);
+    add(fit_catmull_rom<2>(p, 1.0), "Catmull-Rom, chordal", "#ff7f0e", true);
+    add(fit_kochanek_bartels<2>(p, std::vector<Tcb>(p.size(), Tcb{0.5, 0, 0}), 0.5), "Kochanek-Bartels, tension 0.5",
+        "#9467bd", false);
+    io::Series pts = data_series(fit_cubic_spline<2>(p));
+    panel.axes.series.push_back(pts);
+    panel.axes.limits = std::array<double, 4>{-0.3, 7.3, -3.4, 3.6};
+    panel.axes.legend_at = std::array<double, 2>{70, 212};
+    fig.panels = {panel};
+    write_text(dir / "curves.svg", io::render_svg(fig));
+    write_text(dir / "curves.csv", long_csv(panel.axes.series, "x", "y"));
+
+    const std::string heart_path = "M 10 40 C 10 60, 40 60, 40 40 C 40 60, 70 60, 70 40 Q 70 20 40 0 Q 10 20 10 40 Z";
+    const CubicSpline<2> heart = bezier_path<2>(io::parse_svg_path(heart_path));
+    const ArcLengthTable<2> ht(heart);
+    const auto samples = place_exact(ht, map_to_targets(uniform_positions(40), ht.path_length()));
+    io::Figure bf;
+    bf.width = 600;
+    bf.height = 420;
+    io::Panel bp;
+    bp.width = 600;
+    bp.height = 420;
+    bp.axes.title = "40 samples at constant speed on an SVG path (C, Q, Z)";
+    bp.axes.xlabel = "x";
+    bp.axes.ylabel = "y";
+    bp.axes.equal_aspect = true;
+    bp.axes.series = curve_series(heart);
+    bp.axes.series.push_back(sample_series(samples, "exact method (o)", io::Marker::circle, kExactColor, "sample exact"));
+    bf.panels = {bp};
+    write_text(dir / "bezier.svg", io::render_svg(bf));
+    io::Series sx = sample_series(samples, "samples", io::Marker::none, "", "");
+    write_text(dir / "bezier.csv", long_csv({sx}, "x", "y"));
   }
   // The animation: constant speed against the curvature rule, side by side.
   write_text(dir / "anim.svg",

@@ -17,6 +17,9 @@ struct PointData {
   int dimension = 0;
   std::vector<double> coords;      ///< row-major, dimension per point
   std::vector<std::size_t> lines;  ///< 1-based source line of each point (0 if unknown)
+  /// Kochanek–Bartels parameters per point, from optional CSV columns tension, continuity,
+  /// bias (empty when the file has none of them; a missing one of the three is 0).
+  std::vector<double> tension, continuity, bias;
 
   std::size_t size() const { return lines.size(); }
   template <int D>
@@ -31,8 +34,8 @@ struct PointData {
   std::string where(std::size_t i) const;
 };
 
-/// CSV: with a header, columns named x, y and optionally z (in any order); without one,
-/// 2 or 3 columns. @throws splinepace::Error (parse_error) "FILE:LINE: ...".
+/// CSV: with a header, columns named x, y and optionally z (in any order), and optionally
+/// tension, continuity, bias; without one, 2 or 3 columns. @throws splinepace::Error (parse_error) "FILE:LINE: ...".
 PointData parse_points_csv(std::string_view text, const std::string& source);
 
 /// JSON: an object with "points", an array of [x, y] or [x, y, z] number arrays.
