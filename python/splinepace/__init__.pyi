@@ -32,7 +32,12 @@ def fit(
     extra: str = "none",
     start_tangent: Optional[Sequence[float]] = None,
     end_tangent: Optional[Sequence[float]] = None,
+    curve: str = "natural",
+    alpha: float = 0.5,
+    tcb: Optional[Sequence[tuple[float, float, float]]] = None,
 ) -> Spline: ...
+
+def svg_path(d: str, subpath: Optional[int] = None) -> Spline: ...
 
 def sample(
     curve: Union[Spline, npt.ArrayLike],

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "splinepace/expr/speed_expression.hpp"
+#include "splinepace/io/svg_path.hpp"
 #include "splinepace/splinepace.hpp"
 
 namespace py = pybind11;
@@ -88,7 +89,8 @@ std::optional<Vec<D>> to_vec(const std::optional<std::vector<double>>& v, const 
 std::shared_ptr<PySpline> fit(const py::array_t<double, py::array::c_style | py::array::forcecast>& points,
                               const std::string& param, const std::string& end, const std::string& extra,
                               const std::optional<std::vector<double>>& start_tangent,
-                              const std::optional<std::vector<double>>& end_tangent) {
+                              const std::optional<std::vector<double>>& end_tangent, const std::string& curve = "natural",
+                              double alpha = 0.5, const std::optional<std::vector<std::array<double, 3>>>& tcb = std::nullopt) {
   if (points.ndim() != 2 || (points.shape(1) != 2 && points.shape(1) != 3))
     throw Error(ErrorCode::invalid_argument, "points must be an array of shape (n, 2) or (n, 3)");
   const auto go = [&](auto dim) {
@@ -100,8 +102,17 @@ std::shared_ptr<PySpline> fit(const py::array_t<double, py::array::c_style | py:
     o.start_tangent = to_vec<D>(start_tangent, "start_tangent");
     o.end_tangent = to_vec<D>(end_tangent, "end_tangent");
     const std::vector<Vec<D>> pts = to_points<D>(points);
+    std::vector<Tcb> params;
+    if (tcb)
+      for (const auto& v : *tcb) params.push_back({v[0], v[1], v[2]});
+    const bool closed = end == "periodic";
+    if (curve != "natural" && curve != "catmull-rom" && curve != "kochanek-bartels" && curve != "bezier")
+      throw Error(ErrorCode::invalid_argument, "curve '" + curve + "' is not one of natural, catmull-rom, kochanek-bartels, bezier");
     CubicSpline<D> s = [&] {
       py::gil_scoped_release release;
+      if (curve == "catmull-rom") return fit_catmull_rom<D>(pts, alpha, closed);
+      if (curve == "kochanek-bartels") return fit_kochanek_bartels<D>(pts, params, alpha, closed);
+      if (curve == "bezier") return bezier_path<D>(bezier_segments<D>(pts));
       return fit_cubic_spline<D>(pts, o);
     }();
     return std::make_shared<PySpline>(std::move(s));
@@ -313,7 +324,8 @@ SampleOptions parse_options(const py::kwargs& kw) {
     else if (k == "carry") o.carry = value.cast<std::string>();
     else if (k == "correction") o.correction = value.cast<std::string>();
     else if (k == "grad") o.grad = value.cast<std::string>();
-    else if (k != "param" && k != "end" && k != "extra" && k != "start_tangent" && k != "end_tangent")
+    else if (k != "param" && k != "end" && k != "extra" && k != "start_tangent" && k != "end_tangent" && k != "curve" &&
+             k != "alpha")
       throw Error(ErrorCode::invalid_argument, "sample() got an unknown option '" + k + "'");
   }
   return o;
@@ -376,10 +388,17 @@ PYBIND11_MODULE(_core, m) {
           }, py::arg("s"), "the inverse: global parameter tau(s)");
 
   m.def("fit", &fit, py::arg("points"), py::arg("param") = "chord", py::arg("end") = "natural", py::arg("extra") = "none",
-        py::arg("start_tangent") = std::nullopt, py::arg("end_tangent") = std::nullopt,
+        py::arg("start_tangent") = std::nullopt, py::arg("end_tangent") = std::nullopt, py::arg("curve") = "natural",
+        py::arg("alpha") = 0.5, py::arg("tcb") = std::nullopt,
         "Fit a cubic spline through points (shape (n, 2) or (n, 3)).\n\n"
         "param: chord | centripetal | uniform; end: natural | clamped | periodic | not-a-knot;\n"
-        "extra: none | last | reflect (the paper's additional point). Raises splinepace.Error.");
+        "extra: none | last | reflect (the paper's additional point).\n"
+        "curve: natural | catmull-rom | kochanek-bartels (tcb: one (tension, continuity, bias) per point) |\n"
+        "bezier (points are the control polygon P0, C, C, P1, ...); alpha: the Catmull-Rom knot exponent.\n"
+        "Raises splinepace.Error.");
+  m.def("svg_path", [](const std::string& d, std::optional<std::size_t> subpath) {
+        return std::make_shared<PySpline>(bezier_path<2>(io::parse_svg_path(d, subpath, "svg path")));
+      }, py::arg("d"), py::arg("subpath") = std::nullopt, "A Spline from SVG path data (M L H V C S Q T Z).");
 
   m.def("sample", [](const py::object& curve, const py::kwargs& kw) {
         const SampleOptions o = parse_options(kw);
@@ -392,7 +411,8 @@ PYBIND11_MODULE(_core, m) {
             return kw.contains(k) ? std::optional(kw[k].cast<std::vector<double>>()) : std::nullopt;
           };
           spline = fit(curve.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(), get("param", "chord"),
-                       get("end", "natural"), get("extra", "none"), vec("start_tangent"), vec("end_tangent"));
+                       get("end", "natural"), get("extra", "none"), vec("start_tangent"), vec("end_tangent"),
+                       get("curve", "natural"), kw.contains("alpha") ? kw["alpha"].cast<double>() : 0.5);
         }
         return spline->dimension() == 2 ? run_sample<2>(spline->s2(), spline->t2(), o)
                                         : run_sample<3>(spline->s3(), spline->t3(), o);

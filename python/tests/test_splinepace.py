@@ -93,3 +93,17 @@ def test_errors_are_value_errors_with_the_library_message():
         sp.sample(figure8(), rule="speed", speed=lambda p: p.x, count=5)
     with pytest.raises(sp.Error, match="shape"):
         sp.fit(np.zeros((3, 4)))
+
+
+def test_other_curves_and_svg_paths():
+    pts = np.array([[0, 0], [1, 2], [3, 1], [4, 3]], dtype=float)
+    cr = sp.fit(pts, curve="catmull-rom", alpha=0.5)
+    kb = sp.fit(pts, curve="kochanek-bartels", alpha=0.5, tcb=[(0, 0, 0)] * 4)
+    assert cr.length == pytest.approx(kb.length, rel=1e-14)
+    np.testing.assert_allclose(cr.evaluate(np.array(cr.knots)), pts, atol=1e-12)
+    heart = sp.svg_path("M 10 40 C 10 60, 40 60, 40 40 C 40 60, 70 60, 70 40 Q 70 20 40 0 Q 10 20 10 40 Z")
+    assert heart.closed and heart.segments == 4
+    out = sp.sample(heart, count=11)
+    np.testing.assert_allclose(np.diff(out["s"]), heart.length / 10, rtol=1e-12)
+    with pytest.raises(sp.Error, match="arcs"):
+        sp.svg_path("M 0 0 A 1 1 0 0 1 2 0")
