@@ -681,6 +681,17 @@ TEST_F(Cli, OtherCurvesAndSvgPaths) {
   expect_one_line_error(run({"sample", "--in", svg, "--count", "9"}), 2, "choose one with --path-id (other, wave)");
   expect_one_line_error(run({"sample", "--in", svg, "--path-id", "nope", "--count", "9"}), 2, "no path with id 'nope'");
   expect_one_line_error(run({"sample", "--svg-path", "M 0 0 A 1 1 0 0 1 2 0", "--count", "3"}), 1, "arcs (A)");
+  // Broken SVG files: one line naming the file and the problem.
+  const struct {
+    const char* name;
+    const char* text;
+    const char* fragment;
+  } bad[] = {{"broken.svg", "<svg><path d=\"M 0 0 L 1 1\"", "broken.svg:1: not valid XML"},
+             {"transform.svg", "<svg><g transform=\"foo(1)\"><path d=\"M 0 0 L 1 1\"/></g></svg>", "unsupported transform 'foo'"},
+             {"nod.svg", "<svg><path/></svg>", "the path has no d attribute"},
+             {"html.svg", "<html/>", "not an SVG file"},
+             {"empty.svg", "<svg></svg>", "no <path> element"}};
+  for (const auto& b : bad) expect_one_line_error(run({"sample", "--in", write(b.name, b.text), "--count", "3"}), 1, b.fragment);
   // Catmull-Rom and Kochanek-Bartels (TCB columns) under every method.
   const std::string tcb = write("tcb.csv", "x,y,tension,continuity,bias\n0,0,0,0,0\n1,2,0.5,0,0\n3,1,0,-0.5,0.2\n4,3,0,0,0\n");
   for (const std::string curve : {"catmull-rom", "kochanek-bartels"})
