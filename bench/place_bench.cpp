@@ -70,3 +70,26 @@ static void BM_FastBuild(benchmark::State& state) {
                                                             benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FastBuild)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// The fast method's batch form: targets placed piece by piece into a reused buffer.
+static void BM_PlaceUniformFastBatch(benchmark::State& state) {
+  const auto pts = bench::random_walk(static_cast<std::size_t>(state.range(0)));
+  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
+  const splinepace::ArcLengthTable<2> table(spline);
+  const auto count = static_cast<std::size_t>(state.range(1));
+  const double length = table.path_length();
+  const splinepace::FastInverse<2> inverse(table, 1e-6 * length / static_cast<double>(count - 1));
+  std::vector<double> targets(count);
+  for (std::size_t k = 1; k <= count; ++k) targets[k - 1] = splinepace::uniform_target(k, count, length);
+  std::vector<splinepace::Sample<2>> out(count);
+  for (auto _ : state) {
+    inverse.place_sorted(targets, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(count));
+  state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(count),
+                                                       benchmark::Counter::kIsIterationInvariantRate |
+                                                           benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PlaceUniformFastBatch)->Args({10000, 1000000})->Unit(benchmark::kMillisecond);

@@ -155,6 +155,43 @@ std::size_t FastInverse<D>::piece_of(double s) const {
 }
 
 template <int D>
+void FastInverse<D>::place_sorted(std::span<const double> targets, std::span<Sample<D>> out) const {
+  if (out.size() != targets.size()) throw Error(ErrorCode::invalid_argument, "place_sorted: out has the wrong size");
+  const CubicSpline<D>& spline = table_->spline();
+  const double total = table_->path_length();
+  const std::size_t n = targets.size(), pieces = start_.size();
+  if (n == 0) return;
+  if (!(targets[0] >= 0.0) || !(targets[n - 1] <= total))
+    throw Error(ErrorCode::invalid_argument, "place_sorted: targets must lie in [0, path length]");
+  std::size_t k = 0;
+  for (std::size_t p = 0; p < pieces && k < n; ++p) {
+    const double end = p + 1 < pieces ? start_[p + 1] : total;
+    std::size_t last = k;
+    while (last < n && (targets[last] < end || p + 1 == pieces)) {
+      if (last > 0 && !(targets[last] >= targets[last - 1]))
+        throw Error(ErrorCode::invalid_argument, "place_sorted: targets must be non-decreasing");
+      ++last;
+    }
+    const Segment<D>& seg = spline.segments()[segment_[p]];
+    const double m = mid_[p], ih = inv_half_[p], knot = spline.knots()[segment_[p]], h = seg.h;
+    const double* c = coeff_[p].data();
+    for (std::size_t j = k; j < last; ++j) {
+      const double u = (targets[j] - m) * ih;
+      double t = ((((((c[7] * u + c[6]) * u + c[5]) * u + c[4]) * u + c[3]) * u + c[2]) * u + c[1]) * u + c[0];
+      t = std::min(std::max(t, 0.0), h);
+      out[j] = {segment_[p], t, knot + t, seg.position(t), targets[j], targets[j]};
+    }
+    k = last;
+  }
+  // The ends are the data points themselves (0 can only lead, the total only trail).
+  for (std::size_t j = 0; j < n && targets[j] == 0.0; ++j) out[j] = {0, 0.0, 0.0, spline.points()[0], 0.0, 0.0};
+  const std::size_t seg = spline.path_segment_count() - 1;
+  const double h = spline.segments()[seg].h;
+  for (std::size_t j = n; j-- > 0 && targets[j] == total;)
+    out[j] = {seg, h, spline.knots()[seg] + h, spline.path_end_point(), total, total};
+}
+
+template <int D>
 Sample<D> FastPlacer<D>::place(double target) {
   const FastInverse<D>& f = *inverse_;
   const ArcLengthTable<D>& table = f.table();

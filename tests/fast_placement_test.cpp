@@ -69,3 +69,27 @@ TEST(FastPlacement, RejectsBadTolerancesAndTargets) {
   EXPECT_THROW(placer.place(-1.0), Error);
   EXPECT_THROW(placer.place(2 * table.path_length()), Error);
 }
+
+TEST(FastPlacement, BatchEqualsOneByOne) {
+  const auto spline = fit_cubic_spline<2>(test::to_vecs<2>(reference::random_walk(60, 2, 9)), {});
+  const ArcLengthTable<2> table(spline);
+  const std::size_t m = 5000;
+  const FastInverse<2> inverse(table, 1e-6 * table.path_length() / (m - 1));
+  std::vector<double> targets(m);
+  for (std::size_t k = 1; k <= m; ++k) targets[k - 1] = uniform_target(k, m, table.path_length());
+  std::vector<Sample<2>> batch(m);
+  inverse.place_sorted(targets, batch);
+  FastPlacer<2> placer(inverse);
+  for (std::size_t k = 0; k < m; ++k) {
+    const Sample<2> one = placer.place(targets[k]);
+    EXPECT_EQ(batch[k].segment, one.segment);
+    EXPECT_EQ(batch[k].t, one.t);
+    EXPECT_EQ(batch[k].point, one.point);
+  }
+  EXPECT_EQ(batch.back().point, spline.path_end_point());
+  std::vector<double> down{2.0, 1.0};
+  std::vector<Sample<2>> two(2);
+  EXPECT_THROW(inverse.place_sorted(down, two), Error);
+  std::vector<double> outside{-1.0, 1.0};
+  EXPECT_THROW(inverse.place_sorted(outside, two), Error);
+}

@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "splinepace/arc_length.hpp"
@@ -48,6 +49,11 @@ class FastInverse {
     return ((((((c[7] * u + c[6]) * u + c[5]) * u + c[4]) * u + c[3]) * u + c[2]) * u + c[1]) * u + c[0];
   }
   std::size_t segment(std::size_t p) const { return segment_[p]; }
+  /// Places non-decreasing targets into `out` (same size) piece by piece: the inner loop over
+  /// the targets of one piece has no search and no branches, so it pipelines (and vectorizes).
+  /// s in the results is the target.
+  /// @throws Error (invalid_argument) if the targets decrease or leave [0, path length].
+  void place_sorted(std::span<const double> targets, std::span<Sample<D>> out) const;
   double piece_start(std::size_t p) const { return start_[p]; }
   double piece_end(std::size_t p) const { return p + 1 < start_.size() ? start_[p + 1] : end_; }
 
