@@ -65,6 +65,8 @@ target_include_directories(splinepace PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(splinepace PUBLIC cxx_std_20)
+find_package(Threads REQUIRED)
+target_link_libraries(splinepace PUBLIC Threads::Threads)
 # sqrt without errno lets the quadrature loops vectorize; nothing here reads errno.
 target_compile_options(splinepace PRIVATE -fno-math-errno)
 target_link_libraries(splinepace PRIVATE $<BUILD_INTERFACE:splinepace_warnings>

@@ -93,3 +93,22 @@ static void BM_PlaceUniformFastBatch(benchmark::State& state) {
                                                            benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_PlaceUniformFastBatch)->Args({10000, 1000000})->Unit(benchmark::kMillisecond);
+
+// The exact method on all cores: contiguous ranges, one march each.
+static void BM_PlaceUniformExactParallel(benchmark::State& state) {
+  const auto pts = bench::random_walk(10000);
+  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
+  const splinepace::ArcLengthTable<2> table(spline);
+  const std::size_t count = 1000000;
+  std::vector<double> targets(count);
+  for (std::size_t k = 1; k <= count; ++k) targets[k - 1] = splinepace::uniform_target(k, count, table.path_length());
+  std::vector<splinepace::Sample<2>> out(count);
+  for (auto _ : state) {
+    splinepace::place_exact_parallel<2>(table, targets, out, static_cast<unsigned>(state.range(0)));
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(count),
+                                                       benchmark::Counter::kIsIterationInvariantRate |
+                                                           benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PlaceUniformExactParallel)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

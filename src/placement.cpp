@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <exception>
 #include <string>
+#include <thread>
 
 #include "splinepace/error.hpp"
 
@@ -152,6 +154,41 @@ std::vector<Sample<D>> place_exact(const ArcLengthTable<D>& table, std::span<con
   return out;
 }
 
+template <int D>
+void place_exact_parallel(const ArcLengthTable<D>& table, std::span<const double> targets, std::span<Sample<D>> out,
+                          unsigned threads) {
+  if (out.size() != targets.size()) throw Error(ErrorCode::invalid_argument, "place_exact_parallel: out has the wrong size");
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  // Below a few thousand targets a thread costs more than it saves.
+  const std::size_t n = targets.size();
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 4096)));
+  const auto work = [&](std::size_t begin, std::size_t end) {
+    ExactPlacer<D> placer(table);
+    for (std::size_t k = begin; k < end; ++k) out[k] = placer.place(targets[k]);
+  };
+  if (threads <= 1) {
+    work(0, n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  std::vector<std::exception_ptr> errors(threads);
+  for (unsigned w = 0; w < threads; ++w) {
+    const std::size_t begin = n * w / threads, end = n * (w + 1) / threads;
+    pool.emplace_back([&, w, begin, end] {
+      try {
+        work(begin, end);
+      } catch (...) {
+        errors[w] = std::current_exception();
+      }
+    });
+  }
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+template void place_exact_parallel<2>(const ArcLengthTable<2>&, std::span<const double>, std::span<Sample<2>>, unsigned);
+template void place_exact_parallel<3>(const ArcLengthTable<3>&, std::span<const double>, std::span<Sample<3>>, unsigned);
 template class ExactPlacer<2>;
 template class ExactPlacer<3>;
 template std::vector<Sample<2>> place_exact<2>(const ArcLengthTable<2>&, std::span<const double>);

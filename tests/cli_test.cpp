@@ -709,3 +709,23 @@ TEST_F(Cli, OtherCurvesAndSvgPaths) {
   EXPECT_TRUE(std::filesystem::exists(path("figs/curves.svg")));
   EXPECT_TRUE(std::filesystem::exists(path("figs/bezier.svg")));
 }
+
+TEST_F(Cli, ThreadsGiveTheSameSamples) {
+  std::string walk;
+  double x = 0, y = 0;
+  for (int i = 0; i < 500; ++i, x += 1.0 + 0.5 * std::sin(i), y += std::cos(1.7 * i)) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g,%.17g\n", x, y);
+    walk += buf;
+  }
+  const std::string in = write("walk.csv", walk);
+  const Result one = run({"sample", "--in", in, "--count", "200001", "--threads", "1", "--out", path("one.csv")});
+  const Result two = run({"sample", "--in", in, "--count", "200001", "--threads", "2", "--out", path("two.csv")});
+  ASSERT_EQ(one.status, 0) << one.err;
+  ASSERT_EQ(two.status, 0) << two.err;
+  const auto a = csv_rows(slurp(path("one.csv"))), b = csv_rows(slurp(path("two.csv")));
+  ASSERT_EQ(a.size(), b.size());
+  const double L = std::stod(a.back()[7]);
+  for (std::size_t k = 1; k < a.size(); k += 997) EXPECT_NEAR(std::stod(a[k][6]), std::stod(b[k][6]), 1e-12 * L) << k;
+  EXPECT_EQ(a.back(), b.back());
+}

@@ -151,3 +151,26 @@ TEST(PlaceExact, HugeCoordinatesConvergeToo) {
     EXPECT_THROW(fit_cubic_spline<2>(out_of_range), Error);
   }
 }
+
+TEST(PlaceExact, ParallelAgreesWithSequential) {
+  const auto spline = fit_cubic_spline<2>(test::to_vecs<2>(reference::random_walk(300, 2, 4)), {});
+  const ArcLengthTable<2> table(spline);
+  const std::size_t m = 50000;
+  const auto targets = map_to_targets(uniform_positions(m), table.path_length());
+  const auto seq = place_exact(table, targets);
+  for (unsigned threads : {1u, 2u, 3u}) {
+    std::vector<Sample<2>> par(m);
+    place_exact_parallel<2>(table, targets, par, threads);
+    for (std::size_t k = 0; k < m; ++k) {
+      // Each range starts its march afresh, so only rounding may differ.
+      ASSERT_NEAR(par[k].s, seq[k].s, 1e-12 * table.path_length()) << k;
+      ASSERT_LT(norm(par[k].point - seq[k].point), 1e-9) << k;
+    }
+    EXPECT_EQ(par.back().point, spline.path_end_point());
+  }
+  std::vector<Sample<2>> wrong(3);
+  EXPECT_THROW(place_exact_parallel<2>(table, targets, wrong), Error);
+  std::vector<double> bad(10000, 2 * table.path_length());
+  std::vector<Sample<2>> out(bad.size());
+  EXPECT_THROW(place_exact_parallel<2>(table, bad, out, 2), Error);
+}

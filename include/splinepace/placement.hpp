@@ -67,4 +67,13 @@ class ExactPlacer {
 template <int D>
 std::vector<Sample<D>> place_exact(const ArcLengthTable<D>& table, std::span<const double> targets);
 
+/// Places targets into `out` (same size) with `threads` workers (0: one per core), each
+/// marching a contiguous range with its own ExactPlacer. The results agree with place_exact's
+/// to rounding (each range starts its march afresh).
+/// @throws Error as ExactPlacer::place (the first error of any worker), (invalid_argument) for
+///         an `out` of the wrong size.
+template <int D>
+void place_exact_parallel(const ArcLengthTable<D>& table, std::span<const double> targets, std::span<Sample<D>> out,
+                          unsigned threads = 0);
+
 }  // namespace splinepace

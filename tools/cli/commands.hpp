@@ -30,6 +30,7 @@ struct SampleArgs {
   std::string count;
   std::string method = "exact";
   double tolerance = 1e-6;  // fast: bound on |s - L| relative to the ideal step
+  unsigned threads = 0;     // exact: workers (0: one per core)
   bool summary_only = false;
   // Rule parameters.
   std::string increments;       // increments: d_1..d_{M-1}, one per line

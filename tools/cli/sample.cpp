@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 #include <string_view>
+#include <thread>
 
 #include "plots.hpp"
 #include "splinepace/expr/speed_expression.hpp"
@@ -321,7 +322,6 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
   const double dt = plan.duration ? *plan.duration / static_cast<double>(count - 1) : 1.0;
 
   t0 = Clock::now();
-  ExactPlacer<D> placer(table);
   // --method fast: the certified polynomial inverse; its samples' s is then measured exactly.
   const bool fast = a.method == "fast";
   const double step = length / static_cast<double>(count - 1);
@@ -334,6 +334,21 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
   }
   std::optional<FastPlacer<D>> fast_placer;
   if (inverse) fast_placer.emplace(*inverse);
+  // The exact method places chunks of targets on --threads workers (contiguous ranges, one
+  // march each) and streams them out in order.
+  constexpr std::size_t chunk_size = std::size_t{1} << 16;
+  std::vector<Sample<D>> chunk;
+  std::vector<double> chunk_targets;
+  std::size_t chunk_begin = 0;
+  const auto place_chunk = [&](std::size_t first) {
+    const std::size_t n = std::min(count - first, chunk_size);
+    chunk_targets.resize(n);
+    for (std::size_t j = 0; j < n; ++j)
+      chunk_targets[j] = locate_target(fraction(first + j), first + j, count, plan.laps, length, spline.closed()).within;
+    chunk.resize(n);
+    place_exact_parallel<D>(table, chunk_targets, chunk, a.threads);
+    chunk_begin = first;
+  };
   double max_abs_error = 0.0;
   auto produce = [&](std::size_t k, Sample<D>& s, io::SampleExtras<D>& x) {
     const Placement p = locate_target(fraction(k - 1), k - 1, count, plan.laps, length, spline.closed());
@@ -341,7 +356,8 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
       s = fast_placer->place(p.within);
       s.s = table.length_at(SegmentParam{s.segment, s.t});
     } else {
-      s = placer.place(p.within);
+      if (chunk.empty() || k - 1 < chunk_begin || k - 1 >= chunk_begin + chunk.size()) place_chunk(k - 1);
+      s = chunk[k - 1 - chunk_begin];
     }
     max_abs_error = std::max(max_abs_error, std::fabs(s.s - s.target));
     x.lap = p.lap;
@@ -375,6 +391,7 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
                    {"build_ms", t_fast_build}};
     j["count"] = count;
     j["length"] = length;
+    if (!fast) j["threads"] = a.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : a.threads;
     if (plan.laps > 1) j["laps"] = plan.laps;
     j["time"] = time_summary(plan, a.rule);
     j["max_abs_s_error"] = max_abs_error;
@@ -509,6 +526,8 @@ void add_sample_options(CLI::App& cmd, SampleArgs& a) {
                  "realization: exact (to rounding, default), paper (the paper's sample method 2, 2D) or fast "
                  "(a polynomial inverse with a certified bound, --tolerance)")
       ->check(CLI::IsMember({"exact", "paper", "fast"}));
+  cmd.add_option("--threads", a.threads, "exact: worker threads (default 0: one per core)")
+      ->check(CLI::Range(0u, 256u));
   cmd.add_option("--tolerance", a.tolerance,
                  "fast: the certified bound on |s - L| as a fraction of the ideal step L/(M-1) (default 1e-6)")
       ->check(CLI::Range(1e-15, 1.0));
