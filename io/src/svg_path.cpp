@@ -15,7 +15,7 @@ namespace {
 
 using Affine = std::array<double, 6>;  // x' = a x + c y + e, y' = b x + d y + f (SVG's matrix order)
 
-Affine compose(const Affine& m, const Affine& n) {  // m then... m * n (n applied first)
+Affine compose(const Affine& m, const Affine& n) {  // the product m n: n is applied first
   return {m[0] * n[0] + m[2] * n[1], m[1] * n[0] + m[3] * n[1], m[0] * n[2] + m[2] * n[3],
           m[1] * n[2] + m[3] * n[3], m[0] * n[4] + m[2] * n[5] + m[4], m[1] * n[4] + m[3] * n[5] + m[5]};
 }
