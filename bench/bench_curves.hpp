@@ -1,5 +1,7 @@
-// Curves shared by the benchmarks.
+// Curves and counters shared by the benchmarks.
 #pragma once
+
+#include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <random>
@@ -22,6 +24,14 @@ inline std::vector<splinepace::Vec2> random_walk(std::size_t n, unsigned seed = 
     p += splinepace::Vec2{{l * std::cos(a), l * std::sin(a)}};
   }
   return pts;
+}
+
+/// Reports `count` samples per iteration: items per second and ns per sample.
+inline void report_per_sample(benchmark::State& state, std::size_t count) {
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(count));
+  state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(count),
+                                                       benchmark::Counter::kIsIterationInvariantRate |
+                                                           benchmark::Counter::kInvert);
 }
 
 }  // namespace bench

@@ -21,10 +21,7 @@ static void BM_PlaceUniformExact(benchmark::State& state) {
     for (std::size_t k = 1; k <= count; ++k) sink += placer.place(splinepace::uniform_target(k, count, length)).t;
     benchmark::DoNotOptimize(sink);
   }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(count));
-  state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(count),
-                                                       benchmark::Counter::kIsIterationInvariantRate |
-                                                           benchmark::Counter::kInvert);
+  bench::report_per_sample(state, count);
   state.SetComplexityN(static_cast<int64_t>(count));
 }
 BENCHMARK(BM_PlaceUniformExact)
@@ -47,10 +44,7 @@ static void BM_PlaceUniformFast(benchmark::State& state) {
     for (std::size_t k = 1; k <= count; ++k) sink += placer.place(splinepace::uniform_target(k, count, length)).point[0];
     benchmark::DoNotOptimize(sink);
   }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(count));
-  state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(count),
-                                                       benchmark::Counter::kIsIterationInvariantRate |
-                                                           benchmark::Counter::kInvert);
+  bench::report_per_sample(state, count);
   state.counters["pieces"] = static_cast<double>(inverse.piece_count());
   state.counters["bound_over_step"] = inverse.error_bound() / (length / static_cast<double>(count - 1));
 }
@@ -87,10 +81,7 @@ static void BM_PlaceUniformFastBatch(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(count));
-  state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(count),
-                                                       benchmark::Counter::kIsIterationInvariantRate |
-                                                           benchmark::Counter::kInvert);
+  bench::report_per_sample(state, count);
 }
 BENCHMARK(BM_PlaceUniformFastBatch)->Args({10000, 1000000})->Unit(benchmark::kMillisecond);
 
@@ -107,8 +98,6 @@ static void BM_PlaceUniformExactParallel(benchmark::State& state) {
     splinepace::place_exact_parallel<2>(table, targets, out, static_cast<unsigned>(state.range(0)));
     benchmark::DoNotOptimize(out.data());
   }
-  state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(count),
-                                                       benchmark::Counter::kIsIterationInvariantRate |
-                                                           benchmark::Counter::kInvert);
+  bench::report_per_sample(state, count);
 }
 BENCHMARK(BM_PlaceUniformExactParallel)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

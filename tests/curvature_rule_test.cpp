@@ -25,23 +25,6 @@ CubicSpline<2> figure8_spline() {
 
 using Real = long double;
 
-/// Adaptive Simpson in long double on one segment: an integrator independent of the
-/// library's Gauss–Legendre pieces.
-Real simpson(const std::function<Real(Real)>& f, Real a, Real b, Real fa, Real fm, Real fb, Real whole, Real tol,
-             int depth) {
-  const Real m = (a + b) / 2, lm = (a + m) / 2, rm = (m + b) / 2;
-  const Real flm = f(lm), frm = f(rm);
-  const Real left = (m - a) / 6 * (fa + 4 * flm + fm), right = (b - m) / 6 * (fm + 4 * frm + fb);
-  if (depth > 40 || std::fabs(left + right - whole) <= 15 * tol) return left + right + (left + right - whole) / 15;
-  return simpson(f, a, m, fa, flm, fm, left, tol / 2, depth + 1) + simpson(f, m, b, fm, frm, fb, right, tol / 2, depth + 1);
-}
-
-Real integrate(const std::function<Real(Real)>& f, Real a, Real b, Real tol) {
-  if (b <= a) return 0;
-  const Real fa = f(a), fm = f((a + b) / 2), fb = f(b);
-  return simpson(f, a, b, fa, fm, fb, (b - a) / 6 * (fa + 4 * fm + fb), tol, 0);
-}
-
 /// Reference integral of K ds (or K dtau) from P_1 to (segment, t).
 template <int D>
 Real reference_integral(const CubicSpline<D>& spline, SegmentParam to, CurvatureMeasure measure, Real tol,
@@ -65,7 +48,7 @@ Real reference_integral(const CubicSpline<D>& spline, SegmentParam to, Curvature
       }
       return measure == CurvatureMeasure::length ? std::sqrt(k2) * std::sqrt(v2) : std::sqrt(k2);
     };
-    sum += integrate(f, 0, i == to.segment ? static_cast<Real>(to.t) : static_cast<Real>(seg.h), tol);
+    sum += reference::integrate(f, 0, i == to.segment ? static_cast<Real>(to.t) : static_cast<Real>(seg.h), tol);
   }
   return sum;
 }

@@ -8,6 +8,7 @@
 
 #include "splinepace/error.hpp"
 #include "splinepace/measures.hpp"
+#include "reference.hpp"
 #include "test_support.hpp"
 
 using namespace splinepace;
@@ -23,16 +24,6 @@ CubicSpline<2> figure8_spline() {
 
 using Real = long double;
 
-/// Adaptive Simpson in long double: an integrator independent of the library's.
-Real simpson(const std::function<Real(Real)>& f, Real a, Real b, Real fa, Real fm, Real fb, Real whole, Real tol,
-             int depth) {
-  const Real m = (a + b) / 2, lm = (a + m) / 2, rm = (m + b) / 2;
-  const Real flm = f(lm), frm = f(rm);
-  const Real left = (m - a) / 6 * (fa + 4 * flm + fm), right = (b - m) / 6 * (fm + 4 * frm + fb);
-  if (depth > 40 || std::fabs(left + right - whole) <= 15 * tol) return left + right + (left + right - whole) / 15;
-  return simpson(f, a, m, fa, flm, fm, left, tol / 2, depth + 1) + simpson(f, m, b, fm, frm, fb, right, tol / 2, depth + 1);
-}
-
 /// The time from P_1 to global parameter tau for speed v: integral of |P'| / v dtau, segment by segment.
 Real time_to(const CubicSpline<2>& spline, const ArcLengthTable<2>& table, const SpeedFunction<2>& v, double tau) {
   Real sum = 0;
@@ -45,8 +36,7 @@ Real time_to(const CubicSpline<2>& spline, const ArcLengthTable<2>& table, const
              static_cast<Real>(v(path_point(table, SegmentParam{i, td})));
     };
     const Real b = i == end.segment ? static_cast<Real>(end.t) : static_cast<Real>(seg.h);
-    const Real fa = f(0), fm = f(b / 2), fb = f(b);
-    sum += simpson(f, 0, b, fa, fm, fb, b / 6 * (fa + 4 * fm + fb), 1e-13L, 0);
+    sum += reference::integrate(f, 0, b, 1e-13L);
   }
   return sum;
 }

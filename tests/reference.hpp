@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <cstddef>
 #include <random>
 #include <stdexcept>
@@ -161,18 +162,26 @@ inline Spline fit(std::vector<std::vector<double>> pts, Param param, Ends ends,
   return s;
 }
 
-namespace detail {
-inline Real simpson(const Spline& s, std::size_t i, Real a, Real b, Real fa, Real fm, Real fb, Real whole, Real tol,
-                    int depth) {
+/// Adaptive Simpson on [a, b] given f at a, the midpoint and b and the whole-interval estimate;
+/// absolute tolerance tol, with Richardson's correction.
+inline Real adaptive_simpson(const std::function<Real(Real)>& f, Real a, Real b, Real fa, Real fm, Real fb, Real whole,
+                             Real tol, int depth) {
   const Real m = (a + b) / 2, lm = (a + m) / 2, rm = (m + b) / 2;
-  const Real flm = s.speed(i, lm), frm = s.speed(i, rm);
+  const Real flm = f(lm), frm = f(rm);
   const Real left = (m - a) / 6 * (fa + 4 * flm + fm), right = (b - m) / 6 * (fm + 4 * frm + fb);
   const Real diff = left + right - whole;
   if (depth >= 40 || std::fabs(diff) <= 15 * tol) return left + right + diff / 15;
-  return simpson(s, i, a, m, fa, flm, fm, left, tol / 2, depth + 1) +
-         simpson(s, i, m, b, fm, frm, fb, right, tol / 2, depth + 1);
+  return adaptive_simpson(f, a, m, fa, flm, fm, left, tol / 2, depth + 1) +
+         adaptive_simpson(f, m, b, fm, frm, fb, right, tol / 2, depth + 1);
 }
-}  // namespace detail
+
+/// The integral of f over [a, b] (0 for b <= a) to absolute tolerance tol, in long double: an
+/// integrator independent of the library's Gauss–Legendre rules.
+inline Real integrate(const std::function<Real(Real)>& f, Real a, Real b, Real tol) {
+  if (b <= a) return 0;
+  const Real fa = f(a), fm = f((a + b) / 2), fb = f(b);
+  return adaptive_simpson(f, a, b, fa, fm, fb, (b - a) / 6 * (fa + 4 * fm + fb), tol, 0);
+}
 
 /// Arc length of segment i over [a, b] by adaptive Simpson with absolute tolerance tol.
 inline Real arc_length(const Spline& s, std::size_t i, Real a, Real b, Real tol) {
@@ -182,8 +191,7 @@ inline Real arc_length(const Spline& s, std::size_t i, Real a, Real b, Real tol)
   const int pieces = 16;
   for (int k = 0; k < pieces; ++k) {
     const Real x0 = a + (b - a) * k / pieces, x1 = a + (b - a) * (k + 1) / pieces;
-    const Real f0 = s.speed(i, x0), f1 = s.speed(i, x1), fm = s.speed(i, (x0 + x1) / 2);
-    total += detail::simpson(s, i, x0, x1, f0, fm, f1, (x1 - x0) / 6 * (f0 + 4 * fm + f1), tol / pieces, 0);
+    total += integrate([&](Real t) { return s.speed(i, t); }, x0, x1, tol / pieces);
   }
   return total;
 }

@@ -68,18 +68,7 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 
 /// fig4-fig6: the curve, data points, both methods' samples, and a zoom on the crossing.
 std::string samples_figure(const CubicSpline<2>& spline, const Comparison& c, const std::string& title) {
-  io::Figure fig;
-  fig.width = 600;
-  fig.height = 520;
-  io::Panel main;
-  main.width = 600;
-  main.height = 340;
-  main.axes.title = title;
-  main.axes.xlabel = "x";
-  main.axes.ylabel = "y";
-  main.axes.equal_aspect = true;
-  main.axes.series = curve_series(spline);
-  main.axes.series.push_back(data_series(spline));
+  io::Panel main = curve_plot(spline, title, 600, 340);
   const std::size_t mid = c.paper.size() / 2;
   char paper_label[96], exact_label[96];
   std::snprintf(exact_label, sizeof exact_label, "exact method (o): #%zu off the crossing by %.2g", mid + 1,
@@ -104,8 +93,7 @@ std::string samples_figure(const CubicSpline<2>& spline, const Comparison& c, co
   zoom.axes.series = curve_series(spline);
   zoom.axes.series.push_back(sample_series(c.exact, "", io::Marker::circle, kExactColor, "zoom exact"));
   zoom.axes.series.push_back(sample_series(c.paper, "", io::Marker::plus, kPaperColor, "zoom paper"));
-  fig.panels = {main, zoom};
-  return io::render_svg(fig);
+  return io::render_svg(figure_of({main, zoom}, 520));
 }
 
 std::string samples_csv(const Comparison& c) {
@@ -165,40 +153,19 @@ std::string write_figures(const std::string& dir_name, double fps) {
       poly.x.push_back(v.length);
       poly.y.push_back(practical_curvature(spline, v.at));
     }
-    io::Figure fig;
-    fig.width = 600;
-    fig.height = 356;
-    io::Panel p;
-    p.width = 600;
-    p.height = 330;
+    io::Panel p = titled_panel("Fig. 1: K against length along the spline", "length from P1", "K, |curvature|", 600, 330);
     p.axes.legend_at = std::array<double, 2>{40, 330};
     p.axes.legend_row = true;
-    p.axes.title = "Fig. 1: K against length along the spline";
-    p.axes.xlabel = "length from P1";
-    p.axes.ylabel = "K, |curvature|";
     p.axes.series = {k, kappa, poly};
-    fig.panels = {p};
-    write_text(dir / "fig1.svg", io::render_svg(fig));
+    write_text(dir / "fig1.svg", io::render_svg(figure_of({p}, 356)));
     write_text(dir / "fig1.csv", long_csv(p.axes.series, "length", "value"));
   }
   // Fig. 3: the spline and the data points.
   {
-    io::Figure fig;
-    fig.width = 600;
-    io::Panel p;
-    p.width = 600;
-    p.axes.title = "Fig. 3: natural cubic spline through the 20 data points";
-    p.height = 340;
-    fig.height = 372;
+    io::Panel p = curve_plot(spline, "Fig. 3: natural cubic spline through the 20 data points", 600, 340);
     p.axes.legend_at = std::array<double, 2>{100, 344};
     p.axes.legend_row = true;
-    p.axes.xlabel = "x";
-    p.axes.ylabel = "y";
-    p.axes.equal_aspect = true;
-    p.axes.series = curve_series(spline);
-    p.axes.series.push_back(data_series(spline));
-    fig.panels = {p};
-    write_text(dir / "fig3.svg", io::render_svg(fig));
+    write_text(dir / "fig3.svg", io::render_svg(figure_of({p}, 372)));
     write_text(dir / "fig3.csv", long_csv(p.axes.series, "x", "y"));
   }
   // Figs. 4-6.
@@ -236,34 +203,18 @@ std::string write_figures(const std::string& dir_name, double fps) {
       // Errors at rounding can be exactly 0: shown at 1e-17, the floor of the plot.
       exact.y.push_back(std::max(1e-17, std::fabs((c.exact[k].s - c.exact[k - 1].s) / step - 1.0)));
     }
-    io::Figure fig;
-    fig.width = 600;
-    fig.height = 330;
-    io::Panel p;
-    p.width = 600;
-    p.height = 330;
-    p.axes.title = "Relative spacing error of the 41 samples of Fig. 4";
-    p.axes.xlabel = "sample k (the step from k - 1)";
-    p.axes.ylabel = "|ds / (L/40) - 1|";
+    io::Panel p = titled_panel("Relative spacing error of the 41 samples of Fig. 4", "sample k (the step from k - 1)",
+                               "|ds / (L/40) - 1|", 600, 330);
     p.axes.log_y = true;
     p.axes.legend_at = std::array<double, 2>{440, 120};
     p.axes.series = {paper, exact};
-    fig.panels = {p};
-    write_text(dir / "errors.svg", io::render_svg(fig));
+    write_text(dir / "errors.svg", io::render_svg(figure_of({p}, 330)));
     write_text(dir / "errors.csv", long_csv(p.axes.series, "k", "relative_error"));
   }
   // The other interpolants through the same points, and a Bézier path from SVG path data.
   {
     const std::vector<Vec2> p{{{0, 0}}, {{1, 3}}, {{2.2, 3.1}}, {{3, 0.5}}, {{5, 0}}, {{5.5, 2.5}}, {{7, 3}}};
-    io::Figure fig;
-    fig.width = 600;
-    fig.height = 360;
-    io::Panel panel;
-    panel.width = 600;
-    panel.height = 360;
-    panel.axes.title = "The interpolants through the same 7 points";
-    panel.axes.xlabel = "x";
-    panel.axes.ylabel = "y";
+    io::Panel panel = titled_panel("The interpolants through the same 7 points", "x", "y", 600, 360);
     panel.axes.equal_aspect = true;
     const auto add = [&](const CubicSpline<2>& c, const std::string& label, const std::string& color, bool dashed) {
       io::Series line = curve_series(c).front();
@@ -282,28 +233,16 @@ std::string write_figures(const std::string& dir_name, double fps) {
     panel.axes.series.push_back(pts);
     panel.axes.limits = std::array<double, 4>{-0.3, 7.3, -3.4, 3.6};
     panel.axes.legend_at = std::array<double, 2>{70, 212};
-    fig.panels = {panel};
-    write_text(dir / "curves.svg", io::render_svg(fig));
+    write_text(dir / "curves.svg", io::render_svg(figure_of({panel}, 360)));
     write_text(dir / "curves.csv", long_csv(panel.axes.series, "x", "y"));
 
     const std::string heart_path = "M 10 40 C 10 60, 40 60, 40 40 C 40 60, 70 60, 70 40 Q 70 20 40 0 Q 10 20 10 40 Z";
     const CubicSpline<2> heart = bezier_path<2>(io::parse_svg_path(heart_path));
     const ArcLengthTable<2> ht(heart);
     const auto samples = place_exact(ht, map_to_targets(uniform_positions(40), ht.path_length()));
-    io::Figure bf;
-    bf.width = 600;
-    bf.height = 420;
-    io::Panel bp;
-    bp.width = 600;
-    bp.height = 420;
-    bp.axes.title = "40 samples at constant speed on an SVG path (C, Q, Z)";
-    bp.axes.xlabel = "x";
-    bp.axes.ylabel = "y";
-    bp.axes.equal_aspect = true;
-    bp.axes.series = curve_series(heart);
+    io::Panel bp = curve_plot(heart, "40 samples at constant speed on an SVG path (C, Q, Z)", 600, 420, false);
     bp.axes.series.push_back(sample_series(samples, "exact method (o)", io::Marker::circle, kExactColor, "sample exact"));
-    bf.panels = {bp};
-    write_text(dir / "bezier.svg", io::render_svg(bf));
+    write_text(dir / "bezier.svg", io::render_svg(figure_of({bp}, 420)));
     io::Series sx = sample_series(samples, "samples", io::Marker::none, "", "");
     write_text(dir / "bezier.csv", long_csv({sx}, "x", "y"));
   }

@@ -76,6 +76,33 @@ io::Series sample_series(const std::vector<Sample<2>>& samples, const std::strin
   return s;
 }
 
+io::Panel titled_panel(const std::string& title, const std::string& xlabel, const std::string& ylabel, double width,
+                       double height) {
+  io::Panel p;
+  p.width = width;
+  p.height = height;
+  p.axes.title = title;
+  p.axes.xlabel = xlabel;
+  p.axes.ylabel = ylabel;
+  return p;
+}
+
+io::Panel curve_plot(const CubicSpline<2>& spline, const std::string& title, double width, double height, bool data) {
+  io::Panel p = titled_panel(title, "x", "y", width, height);
+  p.axes.equal_aspect = true;
+  p.axes.series = curve_series(spline);
+  if (data) p.axes.series.push_back(data_series(spline));
+  return p;
+}
+
+io::Figure figure_of(std::vector<io::Panel> panels, double height) {
+  io::Figure fig;
+  fig.width = 600;
+  fig.height = height;
+  fig.panels = std::move(panels);
+  return fig;
+}
+
 std::vector<double> relative_speed(const std::vector<Sample<2>>& samples) {
   const std::size_t n = samples.size();
   std::vector<double> v(n, 1.0);
@@ -90,18 +117,7 @@ std::vector<double> relative_speed(const std::vector<Sample<2>>& samples) {
 }
 
 std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<2>>& samples, const std::string& title) {
-  io::Figure fig;
-  fig.width = 600;
-  fig.height = 590;
-  io::Panel main;
-  main.width = 600;
-  main.height = 400;
-  main.axes.title = title;
-  main.axes.xlabel = "x";
-  main.axes.ylabel = "y";
-  main.axes.equal_aspect = true;
-  main.axes.series = curve_series(spline);
-  main.axes.series.push_back(data_series(spline));
+  io::Panel main = curve_plot(spline, title, 600, 400);
   const std::vector<double> v = relative_speed(samples);
   const double vmax = *std::max_element(v.begin(), v.end()), vmin = *std::min_element(v.begin(), v.end());
   io::Series dots = sample_series(samples, "samples (colour: speed)", io::Marker::dot, "#1f77b4", "sample");
@@ -127,8 +143,7 @@ std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<
   }
   speed.axes.series.push_back(sv);
   speed.axes.legend = false;
-  fig.panels = {main, speed};
-  return io::render_svg(fig);
+  return io::render_svg(figure_of({main, speed}, 590));
 }
 
 io::Panel curve_panel(const CubicSpline<2>& spline, const std::vector<Sample<2>>& samples, const std::string& title,

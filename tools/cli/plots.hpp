@@ -18,6 +18,15 @@ io::Series data_series(const CubicSpline<2>& spline);
 io::Series sample_series(const std::vector<Sample<2>>& samples, const std::string& label, io::Marker marker,
                          const std::string& color, const std::string& css_class);
 
+/// A panel of `width` x `height` px with a title and axis labels.
+io::Panel titled_panel(const std::string& title, const std::string& xlabel, const std::string& ylabel, double width,
+                       double height);
+/// A panel of a planar curve: x and y labels, equal aspect, the curve and (with `data`) its data points.
+io::Panel curve_plot(const CubicSpline<2>& spline, const std::string& title, double width, double height,
+                     bool data = true);
+/// A 600 px wide figure of the given height holding `panels`.
+io::Figure figure_of(std::vector<io::Panel> panels, double height);
+
 /// Relative speed at each sample: the local spacing over the mean spacing (central
 /// differences of s, one-sided at the ends).
 std::vector<double> relative_speed(const std::vector<Sample<2>>& samples);

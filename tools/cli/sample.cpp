@@ -338,25 +338,31 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
   // march each) and streams them out in order.
   constexpr std::size_t chunk_size = std::size_t{1} << 16;
   std::vector<Sample<D>> chunk;
+  std::vector<Placement> chunk_at;  // where each sample of the chunk goes (kept for laps)
   std::vector<double> chunk_targets;
   std::size_t chunk_begin = 0;
   const auto place_chunk = [&](std::size_t first) {
     const std::size_t n = std::min(count - first, chunk_size);
+    chunk_at.resize(n);
     chunk_targets.resize(n);
-    for (std::size_t j = 0; j < n; ++j)
-      chunk_targets[j] = locate_target(fraction(first + j), first + j, count, plan.laps, length, spline.closed()).within;
+    for (std::size_t j = 0; j < n; ++j) {
+      chunk_at[j] = locate_target(fraction(first + j), first + j, count, plan.laps, length, spline.closed());
+      chunk_targets[j] = chunk_at[j].within;
+    }
     chunk.resize(n);
     place_exact_parallel<D>(table, chunk_targets, chunk, a.threads);
     chunk_begin = first;
   };
   double max_abs_error = 0.0;
   auto produce = [&](std::size_t k, Sample<D>& s, io::SampleExtras<D>& x) {
-    const Placement p = locate_target(fraction(k - 1), k - 1, count, plan.laps, length, spline.closed());
+    Placement p;
     if (fast) {
+      p = locate_target(fraction(k - 1), k - 1, count, plan.laps, length, spline.closed());
       s = fast_placer->place(p.within);
       s.s = table.length_at(SegmentParam{s.segment, s.t});
     } else {
       if (chunk.empty() || k - 1 < chunk_begin || k - 1 >= chunk_begin + chunk.size()) place_chunk(k - 1);
+      p = chunk_at[k - 1 - chunk_begin];
       s = chunk[k - 1 - chunk_begin];
     }
     max_abs_error = std::max(max_abs_error, std::fabs(s.s - s.target));
