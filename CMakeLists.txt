@@ -111,7 +111,7 @@ if(SPLINEPACE_BUILD_CLI)
   file(READ "${PROJECT_SOURCE_DIR}/examples/figure8.csv" SPLINEPACE_FIGURE8_CSV)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/figure8.csv")
   configure_file(tools/cli/figure8_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/figure8_data.cpp" @ONLY)
-  add_executable(splinepace_cli tools/cli/main.cpp tools/cli/commands.cpp tools/cli/common.cpp tools/cli/sample.cpp
+  add_executable(splinepace_cli tools/cli/main.cpp tools/cli/run.cpp tools/cli/commands.cpp tools/cli/common.cpp tools/cli/sample.cpp
                                 tools/cli/plots.cpp tools/cli/figures.cpp "${CMAKE_CURRENT_BINARY_DIR}/figure8_data.cpp")
   target_include_directories(splinepace_cli PRIVATE tools/cli)
   set_target_properties(splinepace_cli PROPERTIES OUTPUT_NAME splinepace)
