@@ -12,6 +12,7 @@ option(SPLINEPACE_FUZZ "Build the libFuzzer targets (needs clang; see scripts/fu
 option(SPLINEPACE_BUILD_PYTHON "Build the Python module (pybind11, NumPy)" ${PROJECT_IS_TOP_LEVEL})
 
 include(GNUInstallDirs)
+include(cmake/sources.cmake)
 if(SPLINEPACE_BUILD_TESTS)
   enable_testing()
 endif()
@@ -46,20 +47,7 @@ if(SPLINEPACE_SANITIZE)
 endif()
 
 # ---- core library -------------------------------------------------------------------------
-add_library(splinepace
-  src/arc_length.cpp
-  src/cubic_spline.cpp
-  src/easing.cpp
-  src/fast_placement.cpp
-  src/curvature_rule.cpp
-  src/implicit.cpp
-  src/interpolants.cpp
-  src/measures.cpp
-  src/motion.cpp
-  src/paper_method.cpp
-  src/path_integral.cpp
-  src/placement.cpp
-  src/rules.cpp)
+add_library(splinepace ${SPLINEPACE_CORE_SOURCES})
 add_library(splinepace::splinepace ALIAS splinepace)
 target_include_directories(splinepace PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -74,14 +62,7 @@ target_link_libraries(splinepace PRIVATE $<BUILD_INTERFACE:splinepace_warnings>
 
 # ---- I/O library (CSV, JSON, output files): not part of the core ----------------------------
 find_package(nlohmann_json 3 REQUIRED)
-add_library(splinepace_io
-  io/src/csv.cpp
-  io/src/numbers.cpp
-  io/src/points.cpp
-  io/src/samples.cpp
-  io/src/svg_path.cpp
-  io/src/svg_plot.cpp
-  io/src/text.cpp)
+add_library(splinepace_io ${SPLINEPACE_IO_SOURCES})
 add_library(splinepace::io ALIAS splinepace_io)
 set_target_properties(splinepace_io PROPERTIES EXPORT_NAME io)
 target_include_directories(splinepace_io PUBLIC
@@ -94,9 +75,7 @@ target_link_libraries(splinepace_io PUBLIC splinepace nlohmann_json::nlohmann_js
 
 # ---- expressions (muParser): the speed and increments expressions of the rules ----------------
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
-add_library(splinepace_expr
-  expr/src/expression.cpp
-  expr/src/speed_expression.cpp)
+add_library(splinepace_expr ${SPLINEPACE_EXPR_SOURCES})
 add_library(splinepace::expr ALIAS splinepace_expr)
 set_target_properties(splinepace_expr PROPERTIES EXPORT_NAME expr)
 target_include_directories(splinepace_expr PUBLIC
@@ -111,8 +90,7 @@ if(SPLINEPACE_BUILD_CLI)
   file(READ "${PROJECT_SOURCE_DIR}/examples/figure8.csv" SPLINEPACE_FIGURE8_CSV)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/figure8.csv")
   configure_file(tools/cli/figure8_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/figure8_data.cpp" @ONLY)
-  add_executable(splinepace_cli tools/cli/main.cpp tools/cli/run.cpp tools/cli/commands.cpp tools/cli/common.cpp tools/cli/sample.cpp
-                                tools/cli/plots.cpp tools/cli/figures.cpp "${CMAKE_CURRENT_BINARY_DIR}/figure8_data.cpp")
+  add_executable(splinepace_cli tools/cli/main.cpp ${SPLINEPACE_CLI_SOURCES} "${CMAKE_CURRENT_BINARY_DIR}/figure8_data.cpp")
   target_include_directories(splinepace_cli PRIVATE tools/cli)
   set_target_properties(splinepace_cli PROPERTIES OUTPUT_NAME splinepace)
   target_link_libraries(splinepace_cli PRIVATE splinepace_io splinepace_expr CLI11::CLI11 splinepace_warnings)

@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 
+#include "splinepace/detail/charconv.hpp"
 #include "splinepace/error.hpp"
 
 namespace splinepace {
@@ -60,7 +61,7 @@ class Reader {
     const char* last = text_.data() + text_.size();
     if (first < last && *first == '+') ++first;  // CSS allows a leading '+'; from_chars does not
     double v = 0;
-    const auto r = std::from_chars(first, last, v);
+    const auto r = detail::from_chars(first, last, v);
     if (r.ec != std::errc() || first == last) return std::nullopt;
     if (!std::isfinite(v)) fail("number out of range");
     pos_ = static_cast<std::size_t>(r.ptr - text_.data());

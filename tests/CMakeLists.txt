@@ -7,6 +7,7 @@ add_executable(splinepace_tests
   curvature_rule_test.cpp
   easing_test.cpp
   fast_placement_test.cpp
+  charconv_test.cpp
   expr_test.cpp
   motion_test.cpp
   implicit_test.cpp

@@ -56,11 +56,11 @@ inline double gauss_rule_arc_length(const Segment<D>& seg, double t0, double t1)
   constexpr std::size_t n = Rule::node.size();
   const double half = 0.5 * (t1 - t0), mid = 0.5 * (t0 + t1);
   std::array<double, n> sq;
-  bool safe = true;
+  unsigned safe = 1;  // bitwise, not &&: no branch per node, so the loop vectorizes
   for (std::size_t i = 0; i < n; ++i) {
     const Vec<D> d = seg.first_derivative(mid + half * Rule::node[i]);
     sq[i] = dot(d, d);
-    safe &= (sq[i] > 1e-290) & (sq[i] < 1e290);
+    safe &= static_cast<unsigned>(sq[i] > 1e-290) & static_cast<unsigned>(sq[i] < 1e290);
   }
   double sum = 0.0;
   if (safe) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <system_error>
 
+#include "splinepace/detail/charconv.hpp"
 #include "splinepace/error.hpp"
 #include "splinepace/io/text.hpp"
 
@@ -22,7 +23,7 @@ enum class Parsed { number, not_a_number, out_of_range, not_finite };
 Parsed parse_double(std::string_view field, double& value) {
   if (!field.empty() && field.front() == '+') field.remove_prefix(1);
   if (field.empty()) return Parsed::not_a_number;
-  const auto r = std::from_chars(field.data(), field.data() + field.size(), value);
+  const auto r = detail::from_chars(field.data(), field.data() + field.size(), value);
   if (r.ec == std::errc::result_out_of_range) return Parsed::out_of_range;
   if (r.ec != std::errc() || r.ptr != field.data() + field.size()) return Parsed::not_a_number;
   if (!std::isfinite(value)) return Parsed::not_finite;

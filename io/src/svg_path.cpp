@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "splinepace/detail/charconv.hpp"
 #include "splinepace/error.hpp"
 #include "splinepace/io/text.hpp"
 
@@ -20,7 +21,7 @@ Affine compose(const Affine& m, const Affine& n) {  // the product m n: n is app
           m[1] * n[2] + m[3] * n[3], m[0] * n[4] + m[2] * n[5] + m[4], m[1] * n[4] + m[3] * n[5] + m[5]};
 }
 
-Vec2 apply(const Affine& m, const Vec2& p) { return {{m[0] * p[0] + m[2] * p[1] + m[4], m[1] * p[0] + m[3] * p[1] + m[5]}}; }
+Vec2 transformed(const Affine& m, const Vec2& p) { return {{m[0] * p[0] + m[2] * p[1] + m[4], m[1] * p[0] + m[3] * p[1] + m[5]}}; }
 
 class PathReader {
  public:
@@ -54,7 +55,7 @@ class PathReader {
     const char* last = d_.data() + d_.size();
     if (first < last && *first == '+') ++first;
     double v = 0;
-    const auto r = std::from_chars(first, last, v);
+    const auto r = detail::from_chars(first, last, v);
     if (r.ec != std::errc() || !std::isfinite(v)) fail("expected a finite number");
     pos_ = static_cast<std::size_t>(r.ptr - d_.data());
     return v;
@@ -201,7 +202,7 @@ Affine parse_transform(const char* text, const std::string& where) {
       while (q < args.size() && (std::isspace(static_cast<unsigned char>(args[q])) || args[q] == ',')) ++q;
       if (q >= args.size()) break;
       double x = 0;
-      const auto r = std::from_chars(args.data() + q, args.data() + args.size(), x);
+      const auto r = detail::from_chars(args.data() + q, args.data() + args.size(), x);
       if (r.ec != std::errc()) throw Error(ErrorCode::parse_error, where + ": cannot read the transform '" + std::string(s) + "'");
       v.push_back(x);
       q = static_cast<std::size_t>(r.ptr - args.data());
@@ -272,7 +273,7 @@ std::vector<BezierSegment<2>> read_svg_file_path(const std::string& file, const 
     m = compose(parse_transform(e->Attribute("transform"), where), m);
   }
   for (auto& s : segs)
-    for (auto& p : s.p) p = apply(m, p);
+    for (auto& p : s.p) p = transformed(m, p);
   return segs;
 }
 

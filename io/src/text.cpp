@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "splinepace/detail/charconv.hpp"
 #include "splinepace/error.hpp"
 
 namespace splinepace::io {
@@ -107,7 +108,7 @@ bool same_file(const std::string& a, const std::string& b) {
 
 void append_number(std::string& out, double value) {
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, value);
+  const auto r = detail::to_chars(buf, buf + sizeof buf, value);
   out.append(buf, r.ptr);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "splinepace/detail/charconv.hpp"
 #include "splinepace/io/svg_path.hpp"
 #include "splinepace/io/text.hpp"
 
@@ -35,7 +36,7 @@ Vec<D> parse_vector(const std::string& text, const char* option) {
     const std::size_t comma = text.find(',', start);
     const std::string_view field(text.data() + start, (comma == std::string::npos ? text.size() : comma) - start);
     double x = 0;
-    const auto r = std::from_chars(field.data(), field.data() + field.size(), x);
+    const auto r = detail::from_chars(field.data(), field.data() + field.size(), x);
     if (field.empty() || r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(x))
       usage_error(std::string(option) + " " + io::quote_value(text) + ": " + io::quote_value(field) + " is not a finite number");
     if (n == D)
@@ -165,7 +166,7 @@ io::PointData read_input(SplineArgs& a) {
 std::size_t parse_count(const std::string& text) {
   if (text.empty()) usage_error("--count is required");
   double v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  const auto r = detail::from_chars(text.data(), text.data() + text.size(), v);
   if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v) || v != std::floor(v))
     usage_error("--count " + io::quote_value(text) + " is not a whole number");
   if (v < 2) usage_error("--count " + text + ": need at least 2 samples (the first and the last)");
