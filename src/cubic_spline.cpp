@@ -300,6 +300,36 @@ CubicSpline<D> piecewise_cubic(std::vector<Segment<D>> segments, std::vector<Vec
   return s;
 }
 
+template <int D>
+CubicSpline<D> with_run_out(CubicSpline<D> path, ExtraPoint extra) {
+  if (extra == ExtraPoint::none) return path;
+  if (path.closed_) throw Error(ErrorCode::invalid_argument, "a closed path takes no additional point");
+  if (path.path_segments_ != path.segments_.size())
+    throw Error(ErrorCode::invalid_argument, "the path already has an additional point");
+  if (extra == ExtraPoint::last) {
+    if (path.segments_.size() < 2)
+      throw Error(ErrorCode::too_few_points, "the additional point (the last one) needs at least 3 points on the path");
+    path.path_segments_ = path.segments_.size() - 1;
+    path.options_.extra = extra;
+    return path;
+  }
+  const Segment<D>& last = path.segments_.back();
+  const Vec<D> tangent = last.first_derivative(last.h);
+  if (!(norm(tangent) > 0.0))
+    throw Error(ErrorCode::degenerate_geometry, "the path has no direction at its end (a zero end tangent): no run-out");
+  Segment<D> run{};
+  run.a[0] = path.points_.back();
+  run.a[1] = tangent;
+  run.h = last.h;
+  path.segments_.push_back(run);
+  path.points_.push_back(run.position(run.h));
+  path.knots_.push_back(path.knots_.back() + run.h);
+  path.options_.extra = extra;
+  return path;
+}
+
+template CubicSpline<2> with_run_out<2>(CubicSpline<2>, ExtraPoint);
+template CubicSpline<3> with_run_out<3>(CubicSpline<3>, ExtraPoint);
 template CubicSpline<2> piecewise_cubic<2>(std::vector<Segment<2>>, std::vector<Vec2>, bool);
 template CubicSpline<3> piecewise_cubic<3>(std::vector<Segment<3>>, std::vector<Vec3>, bool);
 template CubicSpline<2> fit_cubic_spline<2>(std::span<const Vec<2>>, const FitOptions<2>&);

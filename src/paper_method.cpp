@@ -89,7 +89,13 @@ PaperResult place_paper(const ArcLengthTable<2>& table, std::span<const double> 
       // length (paper-notes §5.12); farther than that the extrapolation means nothing.
       const bool extrapolate = i == last_segment;
       const double rem = (extrapolate ? 2.0 * seg.h : seg.h) - tp;
-      double lo = 0.0, hi = std::min(T, rem);
+      // The first bracket is the linear estimate |M| / |dc/dt|, not T: T is a length, the
+      // parameter step is T / |dP/dt|, and with a parameter that is not chord length (Bézier
+      // segments run over [0, 1]) a bracket of T could span the whole segment, past a turning
+      // point of the coordinate, and take a step that stays in the segment for an overrun.
+      // With the paper's chord-length parameter |dP/dt| is about 1 and nothing changes.
+      const double dt_linear = std::fabs(lin) > 0.0 ? m_abs / std::fabs(lin) : T;
+      double lo = 0.0, hi = std::min(std::isfinite(dt_linear) && dt_linear > 0.0 ? dt_linear : T, rem);
       bool overshoot = false;
       if (T > 0.0) {
         int doublings = 0;

@@ -710,6 +710,45 @@ TEST_F(Cli, OtherCurvesAndSvgPaths) {
   EXPECT_TRUE(std::filesystem::exists(path("figs/bezier.svg")));
 }
 
+TEST_F(Cli, PaperMethodOnOtherCurvesWithARunOut) {
+  // The paper's method needs room past P_n; --extra gives every open curve a run-out segment.
+  const std::string pts = write("walk.csv", "0,0\n10,20\n30,25\n45,5\n60,-10\n80,0\n");
+  const std::vector<std::pair<std::vector<std::string>, std::array<std::string, 2>>> cases = {
+      {{"--svg-path", "M 0 0 C 10 20, 30 20, 40 0 S 70 -20, 80 0 L 100 -10", "--extra", "reflect"}, {"100", "-10"}},
+      {{"--in", pts, "--curve", "catmull-rom", "--extra", "reflect"}, {"80", "0"}},
+      {{"--in", pts, "--curve", "catmull-rom", "--alpha", "0", "--extra", "last"}, {"60", "-10"}},
+      {{"--in", pts, "--curve", "kochanek-bartels", "--extra", "reflect"}, {"80", "0"}}};
+  for (const auto& [input, end] : cases) {
+    std::vector<std::string> args{"sample", "--count", "41", "--method", "paper"};
+    args.insert(args.end(), input.begin(), input.end());
+    const Result r = run(args);
+    ASSERT_EQ(r.status, 0) << input[1] << ": " << r.err;
+    const auto rows = csv_rows(r.out);
+    ASSERT_EQ(rows.size(), 42u);
+    // From the output itself: s is each sample's exact arc length, L the rule's (on the paper's
+    // polyline length axis). The paper's
+    // method is first order; on the figure-eight at M = 41 its worst step is 0.785 of the ideal
+    // one (paper-notes §4). A bound of half a step on these gentler paths still catches a walk
+    // that loses its way (a bracket that spans a turning point gave 21 steps).
+    const double length = std::stod(rows.back()[7]);
+    const double step = length / 40;
+    double worst = 0;
+    for (std::size_t k = 2; k < rows.size(); ++k) {
+      const double ds = std::stod(rows[k][6]) - std::stod(rows[k - 1][6]);
+      const double dl = std::stod(rows[k][7]) - std::stod(rows[k - 1][7]);
+      worst = std::max(worst, std::fabs(ds - dl) / step);
+    }
+    EXPECT_LT(worst, 0.5) << input[1];
+    EXPECT_EQ(rows.back()[4], end[0]) << input[1];  // ends on P_n exactly, not on the run-out
+    EXPECT_EQ(rows.back()[5], end[1]) << input[1];
+  }
+  expect_one_line_error(run({"sample", "--svg-path", "M 0 0 C 1 1 2 1 3 0", "--extra", "last", "--count", "5"}), 2,
+                        "use --extra reflect");
+  expect_one_line_error(run({"sample", "--in", pts, "--curve", "catmull-rom", "--end", "periodic", "--extra", "reflect",
+                             "--count", "5"}),
+                        2, "--extra needs an open path");
+}
+
 TEST_F(Cli, ThreadsGiveTheSameSamples) {
   std::string walk;
   double x = 0, y = 0;

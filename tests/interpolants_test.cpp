@@ -138,3 +138,45 @@ TEST(SvgPath, ErrorsAreClear) {
   EXPECT_THAT([] { io::parse_svg_path("M 0 0"); }, ThrowsMessage<Error>(HasSubstr("draws nothing")));
   EXPECT_THAT([] { io::parse_svg_path("M 0 0 X 1"); }, ThrowsMessage<Error>(HasSubstr("unknown path command 'X'")));
 }
+
+TEST(RunOut, LastMakesTheFinalSegmentTheRunOut) {
+  const auto pts = walk();
+  const CubicSpline<2> path = fit_catmull_rom<2>(pts);
+  const CubicSpline<2> extra = with_run_out(path, ExtraPoint::last);
+  ASSERT_EQ(extra.segments().size(), path.segments().size());
+  EXPECT_EQ(extra.path_segment_count(), path.segments().size() - 1);
+  EXPECT_EQ(extra.path_end_point(), pts[pts.size() - 2]);
+  EXPECT_EQ(extra.path_end(), path.knots()[path.segments().size() - 1]);
+  EXPECT_EQ(extra.options().extra, ExtraPoint::last);
+}
+
+TEST(RunOut, ReflectContinuesStraightAlongTheEndTangent) {
+  const auto pts = walk();
+  for (const CubicSpline<2>& path : {fit_catmull_rom<2>(pts, 0.5), fit_kochanek_bartels<2>(pts, {}, 1.0),
+                                     bezier_path<2>(bezier_segments<2>(std::span<const Vec2>(pts.data(), 10)))}) {
+    const CubicSpline<2> extra = with_run_out(path, ExtraPoint::reflect);
+    const std::size_t n = path.segments().size();
+    ASSERT_EQ(extra.segments().size(), n + 1);
+    EXPECT_EQ(extra.path_segment_count(), n);
+    EXPECT_EQ(extra.path_end_point(), path.path_end_point());
+    EXPECT_EQ(extra.path_end(), path.path_end());
+    const Segment<2>& run = extra.segments()[n];
+    EXPECT_EQ(run.position(0.0), path.path_end_point());                      // C0 at P_n
+    EXPECT_EQ(run.first_derivative(0.0), end_tangent(path, n - 1));           // C1 at P_n
+    EXPECT_EQ(run.second_derivative(0.3), (Vec2{{0, 0}}));                    // straight
+    EXPECT_EQ(run.h, path.segments()[n - 1].h);                               // one more knot interval
+    EXPECT_EQ(extra.points().back(), run.position(run.h));
+    EXPECT_EQ(extra.knots().back(), path.knots().back() + run.h);
+  }
+}
+
+TEST(RunOut, RefusesWhatHasNoEnd) {
+  const auto pts = walk();
+  EXPECT_THAT([&] { with_run_out(fit_catmull_rom<2>(pts, 0.5, true), ExtraPoint::reflect); },
+              ThrowsMessage<Error>(HasSubstr("closed path")));
+  EXPECT_THAT([&] { with_run_out(with_run_out(fit_catmull_rom<2>(pts), ExtraPoint::last), ExtraPoint::reflect); },
+              ThrowsMessage<Error>(HasSubstr("already has an additional point")));
+  const std::vector<Vec2> two{{{0, 0}}, {{1, 1}}};
+  EXPECT_THAT([&] { with_run_out(fit_catmull_rom<2>(two), ExtraPoint::last); }, ThrowsMessage<Error>(HasSubstr("at least 3")));
+  EXPECT_EQ(with_run_out(fit_catmull_rom<2>(two), ExtraPoint::none).segments().size(), 1u);
+}

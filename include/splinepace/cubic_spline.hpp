@@ -116,6 +116,8 @@ class CubicSpline {
   friend CubicSpline<E> fit_cubic_spline(std::span<const Vec<E>>, const FitOptions<E>&);
   template <int E>
   friend CubicSpline<E> piecewise_cubic(std::vector<Segment<E>>, std::vector<Vec<E>>, bool);
+  template <int E>
+  friend CubicSpline<E> with_run_out(CubicSpline<E>, ExtraPoint);
 
   std::vector<Segment<D>> segments_;
   std::vector<Vec<D>> points_;
@@ -151,6 +153,20 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> points, const FitOptions
 ///         (degenerate_geometry) for coordinates outside the supported range.
 template <int D>
 CubicSpline<D> piecewise_cubic(std::vector<Segment<D>> segments, std::vector<Vec<D>> points, bool closed);
+
+/// The paper's additional point for any piecewise cubic (the natural spline takes it in
+/// fit_cubic_spline): a run-out segment after P_n that sequential methods may step into.
+/// The paper fits its spline through the additional point; other interpolants have no such
+/// fit, so this is splinepace's extension (docs/paper-notes.md, "other curves"):
+///   - ExtraPoint::last: the path's last segment (ending at the final input point) becomes the
+///     run-out, the path now ends one point earlier; needs at least two segments;
+///   - ExtraPoint::reflect: appends the path continued straight along its end tangent for one
+///     more knot interval: P(t) = P_n + P'(P_n) t, C1 at P_n, as long as the last chord or so.
+/// @throws Error (invalid_argument) for a closed path, a path that already has a run-out, or
+///         ExtraPoint::last on a single segment; (degenerate_geometry) for a zero end tangent
+///         with reflect.
+template <int D>
+CubicSpline<D> with_run_out(CubicSpline<D> path, ExtraPoint extra);
 
 /// Two points closer than this (relative to the coordinate scale) count as coincident.
 inline constexpr double coincidence_ulps = 8.0;

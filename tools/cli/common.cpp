@@ -109,25 +109,29 @@ template <int D>
 CubicSpline<D> fit_from(const io::PointData& data, const SplineArgs& a) {
   const std::vector<Vec<D>> pts = data.points<D>();
   if (a.curve != "natural") {
-    // Other interpolants: open, or closed with --end periodic; no tangents or extra point.
+    // Other interpolants: open, or closed with --end periodic; no tangents. The additional
+    // point is a run-out segment (with_run_out).
     if (a.end != "natural" && a.end != "periodic")
       usage_error("--curve " + a.curve + " takes --end natural (open) or periodic (closed) only");
-    if (a.extra != "none" || !a.start_tangent.empty() || !a.end_tangent.empty())
-      usage_error("--extra and end tangents belong to --curve natural");
+    if (!a.start_tangent.empty() || !a.end_tangent.empty()) usage_error("end tangents belong to --curve natural");
+    if (a.extra != "none" && a.end == "periodic") usage_error("--extra needs an open path (not --end periodic)");
+    if (a.extra == "last" && a.curve == "bezier")
+      usage_error("--extra last takes the last point as the additional one; a Bézier path ends on a segment: use --extra reflect");
     if (a.param != "chord") usage_error("--param belongs to --curve natural; Catmull-Rom uses --alpha");
   }
   const bool closed = a.end == "periodic";
   try {
-    if (a.curve == "catmull-rom") return fit_catmull_rom<D>(pts, a.alpha, closed);
+    const ExtraPoint extra = kExtras.at(a.extra);
+    if (a.curve == "catmull-rom") return with_run_out(fit_catmull_rom<D>(pts, a.alpha, closed), extra);
     if (a.curve == "kochanek-bartels") {
       std::vector<Tcb> tcb;
       for (std::size_t i = 0; i < data.tension.size(); ++i) tcb.push_back({data.tension[i], data.continuity[i], data.bias[i]});
-      return fit_kochanek_bartels<D>(pts, tcb, a.alpha, closed);
+      return with_run_out(fit_kochanek_bartels<D>(pts, tcb, a.alpha, closed), extra);
     }
     if (a.curve == "bezier") {
       if (closed) usage_error("--curve bezier closes by itself when the path ends where it starts; leave out --end");
       const auto segs = bezier_segments<D>(pts);
-      return bezier_path<D>(segs);
+      return with_run_out(bezier_path<D>(segs), extra);
     }
     return fit_cubic_spline<D>(pts, fit_options<D>(a));
   } catch (const Error& e) {
@@ -201,7 +205,8 @@ nlohmann::json spline_summary(const io::PointData& data, const SplineArgs& a, co
                    {"points", data.size()},       {"segments", spline.path_segment_count()},
                    {"closed", spline.closed()},   {"curve", a.curve},
                    {"end", a.end},                {"tau_end", spline.path_end()}};
-  if (a.curve == "natural") j["param"] = a.param, j["extra"] = a.extra;
+  if (a.curve == "natural") j["param"] = a.param;
+  j["extra"] = a.extra;
   if (a.curve == "catmull-rom" || a.curve == "kochanek-bartels") j["alpha"] = a.alpha;
   return j;
 }

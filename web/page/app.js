@@ -52,9 +52,11 @@
     const curve = value('curve');
     const args = ['--in', '/work/points.csv', '--curve', curve, '--threads', '1'];
     if (curve === 'catmull-rom' || curve === 'kochanek-bartels') args.push('--alpha', value('alpha'));
+    const closed = curve !== 'bezier' && value('end') === 'periodic';
     if (curve !== 'bezier') args.push('--end', value('end'));
+    if (!closed) args.push('--extra', value('extra'));
     if (curve === 'natural') {
-      args.push('--param', value('param'), '--extra', value('extra'));
+      args.push('--param', value('param'));
       if (value('end') === 'clamped') args.push('--start-tangent', value('start-tangent'), '--end-tangent', value('end-tangent'));
     }
     return args;
@@ -229,7 +231,8 @@
   function drawPoints() {
     const layer = $('point-layer');
     while (layer.childNodes.length > state.points.length) layer.lastChild.remove();
-    const extra = value('curve') === 'natural' && value('extra') === 'last' ? state.points.length - 1 : -1;
+    const open = isBezier() || value('end') !== 'periodic';
+    const extra = open && value('extra') === 'last' ? state.points.length - 1 : -1;
     state.points.forEach((p, i) => {
       const [px, py] = toScreen(p.x, p.y);
       const control = isBezier() && i % 3 !== 0;  // Bézier control points are squares
@@ -269,7 +272,8 @@
     const s = state.run.summary;
     const parts = [`${s.count} samples`, `length ${fmt(s.length)}`, `method ${s.method}`];
     if (s.max_rel_step_error !== undefined) parts.push(`max |s − L| / step ${fmt(s.max_rel_step_error)}`);
-    if (s.fast && s.fast.bound !== undefined) parts.push(`certified bound ${fmt(s.fast.bound)}`);
+    if (s.fast) parts.push(`certified bound ${fmt(s.fast.error_bound_rel_step)} of a step`);
+    if (s.paper) parts.push(`spacing error max ${fmt(s.paper.max_rel_spacing_error)}, RMS ${fmt(s.paper.rms_rel_spacing_error)} of a step`);
     if (s.time) parts.push(`${fmt(s.time.duration)} s at ${fmt(s.time.fps)} fps`);
     out.textContent = parts.join(' · ');
   }
@@ -490,7 +494,7 @@
     state.points = pts;
     state.selected = -1;
     state.frame = 0;
-    if (r.bezier) $('curve').value = 'bezier';
+    if (r.bezier) { $('curve').value = 'bezier'; $('extra').value = 'reflect'; }
     else if (r.tension && isBezier()) $('curve').value = 'kochanek-bartels';
     else if (isBezier()) $('curve').value = 'natural';
     showOptions();
@@ -520,18 +524,24 @@
     reader.readAsText(file);
   }
 
-  /** Shows the fields that belong to the chosen curve, end condition, rule and method. */
+  /** Shows the fields (and enables the options) that belong to the chosen curve (data-for),
+   *  end condition (data-end; a Bézier path counts as natural: it is open), rule (data-rule)
+   *  and method (data-method). */
   function showOptions() {
-    const curve = value('curve'), rule = value('rule'), method = value('method'), end = value('end');
-    for (const e of document.querySelectorAll('[data-for]')) {
-      const show = e.dataset.for.split(' ').includes(curve);
-      if (e.tagName === 'OPTION') e.disabled = !show; else e.hidden = !show;
+    const curve = value('curve');
+    const applies = (e) => {
+      const d = e.dataset;
+      const end = curve === 'bezier' ? 'natural' : value('end');
+      return (!d.for || d.for.split(' ').includes(curve)) && (!d.end || d.end.split(' ').includes(end)) &&
+             (!d.rule || d.rule === value('rule')) && (!d.method || d.method === value('method'));
+    };
+    for (const e of document.querySelectorAll('option[data-for]')) e.disabled = !applies(e);
+    // A choice the curve does not take falls back to one it does.
+    if ($('end').selectedOptions[0].disabled) $('end').value = 'natural';
+    if ($('extra').selectedOptions[0].disabled) $('extra').value = 'reflect';
+    for (const e of document.querySelectorAll('label[data-for], label[data-end], label[data-rule], label[data-method]')) {
+      e.hidden = !applies(e);
     }
-    if ($('end').selectedOptions[0] && $('end').selectedOptions[0].disabled) $('end').value = 'natural';
-    for (const e of document.querySelectorAll('[data-end]')) e.hidden = !(curve === 'natural' && value('end') === e.dataset.end);
-    for (const e of document.querySelectorAll('[data-rule]')) e.hidden = e.dataset.rule !== rule;
-    for (const e of document.querySelectorAll('[data-method]')) e.hidden = e.dataset.method !== method;
-    return end;
   }
 
   function wire() {

@@ -8,7 +8,6 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -221,14 +220,13 @@ test('the page computes what the native command computes', { skip: !nativeCli &&
   await settled(n);
   await choose('rule', 'uniform');
   await fill('count', '101');
+  assert.equal(await page.inputValue('#extra'), 'reflect');  // an SVG path gets a run-out for the paper's method
   for (const method of ['exact', 'paper', 'fast']) {
     await choose('method', method);
     const csv = await page.evaluate(() => window.splinepacePage.samplesCsv());
-    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'splinepace-web-'));
     const native = execFileSync(nativeCli, ['sample', '--svg-path', 'M 10 10 C 40 80, 90 -30, 120 40 S 200 90, 240 10 L 260 -20',
-                                            '--rule', 'uniform', '--count', '101', '--duration', String(100 / 24), '--fps', '24',
+                                            '--extra', 'reflect', '--rule', 'uniform', '--count', '101', '--duration', String(100 / 24), '--fps', '24',
                                             '--method', method, '--threads', '1'], { encoding: 'utf8' });
-    fs.rmSync(dir, { recursive: true });
     const parse = (text) => text.trim().split('\n').slice(1).map((r) => r.split(',').map(Number));
     const a = parse(csv), b = parse(native);
     assert.equal(a.length, b.length);
