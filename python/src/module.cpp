@@ -110,9 +110,10 @@ std::shared_ptr<PySpline> fit(const py::array_t<double, py::array::c_style | py:
       throw Error(ErrorCode::invalid_argument, "curve '" + curve + "' is not one of natural, catmull-rom, kochanek-bartels, bezier");
     CubicSpline<D> s = [&] {
       py::gil_scoped_release release;
-      if (curve == "catmull-rom") return fit_catmull_rom<D>(pts, alpha, closed);
-      if (curve == "kochanek-bartels") return fit_kochanek_bartels<D>(pts, params, alpha, closed);
-      if (curve == "bezier") return bezier_path<D>(bezier_segments<D>(pts));
+      // Other curves take the additional point as a run-out segment (with_run_out).
+      if (curve == "catmull-rom") return with_run_out(fit_catmull_rom<D>(pts, alpha, closed), o.extra);
+      if (curve == "kochanek-bartels") return with_run_out(fit_kochanek_bartels<D>(pts, params, alpha, closed), o.extra);
+      if (curve == "bezier") return with_run_out(bezier_path<D>(bezier_segments<D>(pts)), o.extra);
       return fit_cubic_spline<D>(pts, o);
     }();
     return std::make_shared<PySpline>(std::move(s));
@@ -396,9 +397,13 @@ PYBIND11_MODULE(_core, m) {
         "curve: natural | catmull-rom | kochanek-bartels (tcb: one (tension, continuity, bias) per point) |\n"
         "bezier (points are the control polygon P0, C, C, P1, ...); alpha: the Catmull-Rom knot exponent.\n"
         "Raises splinepace.Error.");
-  m.def("svg_path", [](const std::string& d, std::optional<std::size_t> subpath) {
-        return std::make_shared<PySpline>(bezier_path<2>(io::parse_svg_path(d, subpath, "svg path")));
-      }, py::arg("d"), py::arg("subpath") = std::nullopt, "A Spline from SVG path data (M L H V C S Q T Z).");
+  m.def("svg_path", [](const std::string& d, std::optional<std::size_t> subpath, const std::string& extra) {
+        const ExtraPoint e = choose(kExtras, extra, "extra");
+        if (e == ExtraPoint::last)
+          throw Error(ErrorCode::invalid_argument, "extra='last' takes the last point as the additional one; an SVG path ends on a segment: use extra='reflect'");
+        return std::make_shared<PySpline>(with_run_out(bezier_path<2>(io::parse_svg_path(d, subpath, "svg path")), e));
+      }, py::arg("d"), py::arg("subpath") = std::nullopt, py::arg("extra") = "none",
+      "A Spline from SVG path data (M L H V C S Q T Z); extra='reflect' adds a straight run-out for the paper's method.");
 
   m.def("sample", [](const py::object& curve, const py::kwargs& kw) {
         const SampleOptions o = parse_options(kw);

@@ -107,3 +107,19 @@ def test_other_curves_and_svg_paths():
     np.testing.assert_allclose(np.diff(out["s"]), heart.length / 10, rtol=1e-12)
     with pytest.raises(sp.Error, match="arcs"):
         sp.svg_path("M 0 0 A 1 1 0 0 1 2 0")
+
+
+def test_paper_method_on_other_curves_with_a_run_out():
+    wave = sp.svg_path("M 0 0 C 10 20, 30 20, 40 0 S 70 -20, 80 0 L 100 -10", extra="reflect")
+    plain = sp.svg_path("M 0 0 C 10 20, 30 20, 40 0 S 70 -20, 80 0 L 100 -10")
+    assert wave.length == pytest.approx(plain.length, rel=1e-15)  # the run-out is not part of the path
+    out = sp.sample(wave, count=41, method="paper")
+    assert (out["x"][-1], out["y"][-1]) == (100.0, -10.0)
+    # First-order method: well under half an ideal step here (21 steps before the bracket fix).
+    assert out["summary"]["max_rel_spacing_error"] < 0.5
+    pts = np.array([[0, 0], [10, 20], [30, 25], [45, 5], [60, -10], [80, 0]], dtype=float)
+    cr = sp.fit(pts, curve="catmull-rom", extra="reflect")
+    assert cr.segments == 5
+    assert sp.sample(cr, count=41, method="paper")["summary"]["max_rel_spacing_error"] < 0.5
+    with pytest.raises(sp.Error, match="use extra='reflect'"):
+        sp.svg_path("M 0 0 C 1 1 2 1 3 0", extra="last")
