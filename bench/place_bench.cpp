@@ -30,6 +30,28 @@ BENCHMARK(BM_PlaceUniformExact)
     ->Args({10000, 10000})
     ->Unit(benchmark::kMillisecond);
 
+// The exact method in batches (place_exact_sorted: per-panel seeds, independent samples).
+static void BM_PlaceUniformExactSorted(benchmark::State& state) {
+  const auto pts = bench::random_walk(static_cast<std::size_t>(state.range(0)));
+  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
+  const splinepace::ArcLengthTable<2> table(spline);
+  const auto count = static_cast<std::size_t>(state.range(1));
+  std::vector<double> targets(count);
+  for (std::size_t k = 1; k <= count; ++k) targets[k - 1] = splinepace::uniform_target(k, count, table.path_length());
+  std::vector<splinepace::Sample<2>> out(count);
+  for (auto _ : state) {
+    splinepace::place_exact_sorted<2>(table, targets, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  bench::report_per_sample(state, count);
+  state.SetComplexityN(static_cast<int64_t>(count));
+}
+BENCHMARK(BM_PlaceUniformExactSorted)
+    ->Args({10000, 1000000})
+    ->Args({10000, 100000})
+    ->Args({10000, 10000})
+    ->Unit(benchmark::kMillisecond);
+
 // The fast method at 1e-6 of the ideal step: the build, then the placement.
 static void BM_PlaceUniformFast(benchmark::State& state) {
   const auto pts = bench::random_walk(static_cast<std::size_t>(state.range(0)));

@@ -2,6 +2,7 @@
 #include "splinepace/placement.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <exception>
@@ -145,8 +146,195 @@ Sample<D> ExactPlacer<D>::place(double target) {
   return {seg_index, t, spline.knots()[seg_index] + t, seg.position(t), s_hi_ + s_lo_, target};
 }
 
+namespace {
+
+/// The batch form for one panel: targets [0, count) all lie strictly inside panel p. Marks
+/// in `redo` the samples it cannot vouch for, which the caller places with ExactPlacer.
+///
+/// Seeds: a quintic Hermite interpolant of t(u), u = s - s(a), from t, dt/ds = 1/v and
+/// d2t/ds2 = -v'/v^3 at both panel ends (1e-3..1e-6 of the panel width on the benchmark's
+/// walk). Arc length at the seeds: each seed's 4-point rule from the previous seed, a sum of
+/// short independent integrals, so no sample waits for the one before (the serial march
+/// does: its next prediction needs the last result). From the seed, one step solves the
+/// fourth-order Taylor model of f(t) = s(t) - L (v = |P'| and its first three derivatives
+/// are exact, as P has degree 3), leaving an error of fifth order in the seed's; the step is
+/// accepted when that predicted error is below rounding, as ExactPlacer accepts its steps.
+constexpr std::size_t max_panel_block = 256;
+
+template <int D>
+void place_panel(const ArcLengthTable<D>& tab, std::size_t p, const double* targets, std::size_t count, Sample<D>* out,
+                 bool* redo) {
+  const CubicSpline<D>& spline = tab.spline();
+  const std::size_t seg_index = tab.panel_segment(p);
+  const Segment<D>& seg = spline.segments()[seg_index];
+  const double a = tab.panel_start(p), b = tab.panel_end(p), width = b - a;
+  const double s_a = tab.panel_length(p), ell = tab.panel_end_length(p) - s_a;
+  const double knot = spline.knots()[seg_index];
+  const auto speed = [&](double t, double& v, double& dv) {
+    const Vec<D> d1 = seg.first_derivative(t);
+    const double sq = dot(d1, d1);
+    v = std::sqrt(sq);
+    dv = v > 0.0 ? dot(d1, seg.second_derivative(t)) / v : 0.0;
+    return sq > 1e-290 && sq < 1e290;  // squares in range: else norm() is needed (huge coordinates)
+  };
+  double va, dva, vb, dvb;
+  // Products of up to five factors of the width and the length appear below (the second
+  // derivative dotted with the third is length^2 / width^5): with both within 1e+-40 none
+  // of them under- or overflows. Beyond (coordinates near the 1e+-150 limits), the march,
+  // whose tests work in units of the width.
+  const auto moderate = [](double x) { return x > 1e-40 && x < 1e40; };
+  if (!(moderate(width) && moderate(ell) && speed(a, va, dva) && speed(b, vb, dvb))) {
+    std::fill(redo, redo + count, true);
+    return;
+  }
+  // Quintic Hermite in x = u / ell on [0, 1] for y = (t - a) / width: y(0) = 0, y(1) = 1,
+  // y' = ell / (width v), y'' = -ell^2 v' / (width v^3) at each end.
+  const double m0 = ell / (width * va), m1 = ell / (width * vb);
+  const double c0 = -ell * ell * dva / (width * va * va * va), c1 = -ell * ell * dvb / (width * vb * vb * vb);
+  // y(x) = m0 x + c0/2 x^2 + q3 x^3 + q4 x^4 + q5 x^5 with the three conditions at x = 1.
+  const double r0 = 1.0 - m0 - 0.5 * c0, r1 = m1 - m0 - c0, r2 = c1 - c0;
+  const double q2h = 0.5 * c0, q3 = 10.0 * r0 - 4.0 * r1 + 0.5 * r2, q4 = -15.0 * r0 + 7.0 * r1 - r2,
+               q5 = 6.0 * r0 - 3.0 * r1 + 0.5 * r2;
+  const double inv_ell = 1.0 / ell, inv_width = 1.0 / width;
+  // Rounding floor of the step, in units of the width (as in ExactPlacer::place).
+  const double floor = DBL_EPSILON * std::max(std::fabs(b), width) * inv_width;
+  // P' = p1 + t (p2 + t p3), P'' = q1 + t q2 and the constant third derivative q2, per
+  // coordinate, on plain numbers so that the loops below stay short.
+  std::array<double, D> p1, p2, p3, q1, q2;
+  for (int c = 0; c < D; ++c) {
+    p1[c] = seg.a[1][c];
+    p2[c] = 2.0 * seg.a[2][c];
+    p3[c] = 3.0 * seg.a[3][c];
+    q1[c] = 2.0 * seg.a[2][c];
+    q2[c] = 6.0 * seg.a[3][c];
+  }
+  const auto speed_sq = [&](double t) {
+    double sq = 0.0;
+    for (int c = 0; c < D; ++c) {
+      const double d = p1[c] + t * (p2[c] + t * p3[c]);
+      sq += d * d;
+    }
+    return sq;
+  };
+  constexpr auto xi = GaussLegendre4::node;
+  constexpr auto wt = GaussLegendre4::weight;
+  // Separate passes over the block, each with independent iterations, so that the processor
+  // overlaps many samples (one pass per sample would be one long chain of dependent steps).
+  std::array<double, max_panel_block> seed, local;
+  double prev = a;
+  for (std::size_t i = 0; i < count; ++i) {  // seeds
+    const double x = (targets[i] - s_a) * inv_ell;
+    const double y = x * (m0 + x * (q2h + x * (q3 + x * (q4 + x * q5))));
+    seed[i] = std::max(prev, std::min(a + width * y, b));
+    prev = seed[i];
+  }
+  double lo_sq = 1.0, hi_sq = 1.0;
+  for (std::size_t i = 0; i < count; ++i) {  // the 4-point rule from the previous seed
+    const double t0 = i ? seed[i - 1] : a, t1 = seed[i];
+    if (t1 - t0 > 0.125 * width) {  // too long for the 4-point rule (few targets): the 8-point one
+      local[i] = gauss_arc_length(seg, t0, t1);
+      continue;
+    }
+    const double half = 0.5 * (t1 - t0), mid = 0.5 * (t0 + t1);
+    const double g0 = speed_sq(mid + half * xi[0]), g1 = speed_sq(mid + half * xi[1]);
+    const double g2 = speed_sq(mid + half * xi[2]), g3 = speed_sq(mid + half * xi[3]);
+    lo_sq = std::fmin(lo_sq, std::fmin(std::fmin(g0, g1), std::fmin(g2, g3)));
+    hi_sq = std::fmax(hi_sq, std::fmax(std::fmax(g0, g1), std::fmax(g2, g3)));
+    local[i] = half * (wt[0] * (std::sqrt(g0) + std::sqrt(g3)) + wt[1] * (std::sqrt(g1) + std::sqrt(g2)));
+  }
+  for (std::size_t i = 1; i < count; ++i) local[i] += local[i - 1];  // arc length from the panel start
+  for (std::size_t i = 0; i < count; ++i) {  // one step to the root, checked
+    const double u = targets[i] - s_a, t0 = seed[i];
+    const double f0 = local[i] - u;
+    // v and its derivatives from g = |P'|^2: g' = 2 P'.P'', g'' = 2 (|P''|^2 + P'.P'''),
+    // g''' = 6 P''.P'''.
+    double sq = 0.0, d12 = 0.0, d22 = 0.0, d13 = 0.0, d23 = 0.0;
+    for (int c = 0; c < D; ++c) {
+      const double d1 = p1[c] + t0 * (p2[c] + t0 * p3[c]), d2 = q1[c] + t0 * q2[c];
+      sq += d1 * d1;
+      d12 += d1 * d2;
+      d22 += d2 * d2;
+      d13 += d1 * q2[c];
+      d23 += d2 * q2[c];
+    }
+    lo_sq = std::fmin(lo_sq, sq);
+    hi_sq = std::fmax(hi_sq, sq);
+    const double v = std::sqrt(sq), inv_v = 1.0 / v;
+    const double v1 = d12 * inv_v;
+    const double v2 = (d22 + d13 - v1 * v1) * inv_v;
+    const double v3 = 3.0 * (d23 - v1 * v2) * inv_v;
+    // f0 + v e + v1 e^2/2 + v2 e^3/6 + v3 e^4/24 = 0 by series reversion in z = -f0/v:
+    // e = z + c2 z^2 + c3 z^3 + c4 z^4 + O(z^5).
+    const double a2 = 0.5 * v1 * inv_v, a3 = v2 * inv_v * (1.0 / 6.0), a4 = v3 * inv_v * (1.0 / 24.0);
+    const double c2 = -a2, c3 = 2.0 * a2 * a2 - a3, c4 = 5.0 * a2 * (a3 - a2 * a2) - a4;
+    const double z = -f0 * inv_v;
+    const double e = z * (1.0 + z * (c2 + z * (c3 + z * c4)));
+    // Predicted error: the first neglected term, estimated as the last one times
+    // |z| (|c2| + 1/width) (the ratio of consecutive terms).
+    const double next = std::fabs(c4 * z * z * z * z) * std::fabs(z) * (std::fabs(c2) + inv_width);
+    const double t = t0 + e;
+    redo[i] = !(next * inv_width <= floor && t >= a && t <= b);
+    const double residual = f0 + e * (v + e * (0.5 * v1 + e * (v2 * (1.0 / 6.0) + e * (v3 * (1.0 / 24.0)))));
+    Vec<D> point;
+    for (int c = 0; c < D; ++c) point[c] = ((seg.a[3][c] * t + seg.a[2][c]) * t + seg.a[1][c]) * t + seg.a[0][c];
+    out[i] = {seg_index, t, knot + t, point, s_a + (u + residual), targets[i]};
+  }
+  // Squares out of range (coordinates beyond ~1e145): ExactPlacer, which then uses norm().
+  if (!(lo_sq > 1e-290 && hi_sq < 1e290)) std::fill(redo, redo + count, true);
+}
+
+}  // namespace
+
+template <int D>
+void place_exact_sorted(const ArcLengthTable<D>& table, std::span<const double> targets, std::span<Sample<D>> out) {
+  if (out.size() != targets.size()) throw Error(ErrorCode::invalid_argument, "place_exact_sorted: out has the wrong size");
+  const double total = table.path_length();
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    if (!(targets[k] >= 0.0 && targets[k] <= total))
+      throw Error(ErrorCode::invalid_argument, "target arc length " + std::to_string(targets[k]) + " outside [0, " +
+                                                   std::to_string(total) + "]");
+    if (k > 0 && targets[k] < targets[k - 1])
+      throw Error(ErrorCode::invalid_argument, "place_exact_sorted: targets must not decrease (target " +
+                                                   std::to_string(k + 1) + ")");
+  }
+  // A panel needs this many targets before its seeds pay off (and its seeds' intervals are
+  // short enough for the 4-point rule); fewer go to the march.
+  constexpr std::size_t min_batch = 4, block = max_panel_block;
+  ExactPlacer<D> march(table);
+  std::array<bool, block> redo{};
+  std::size_t p = 0, k = 0;
+  const std::size_t n = targets.size();
+  while (k < n) {
+    const double L = targets[k];
+    if (L == 0.0 || L == total) {  // the ends are the data points themselves
+      out[k] = march.place(L);
+      ++k;
+      continue;
+    }
+    while (table.panel_end_length(p) <= L && p + 1 < table.panel_count()) ++p;
+    const double end = std::min(table.panel_end_length(p), total);
+    std::size_t e = k;
+    while (e < n && targets[e] < end && targets[e] > table.panel_length(p)) ++e;
+    if (e - k < min_batch) {
+      for (const std::size_t stop = std::max(e, k + 1); k < stop; ++k) out[k] = march.place(targets[k]);
+      continue;
+    }
+    for (; k < e; k += std::min(block, e - k)) {
+      const std::size_t m = std::min(block, e - k);
+      place_panel(table, p, targets.data() + k, m, out.data() + k, redo.data());
+      for (std::size_t i = 0; i < m; ++i)
+        if (redo[i]) out[k + i] = march.place(targets[k + i]);
+    }
+  }
+}
+
 template <int D>
 std::vector<Sample<D>> place_exact(const ArcLengthTable<D>& table, std::span<const double> targets) {
+  if (std::is_sorted(targets.begin(), targets.end())) {
+    std::vector<Sample<D>> out(targets.size());
+    place_exact_sorted<D>(table, targets, out);
+    return out;
+  }
   ExactPlacer<D> placer(table);
   std::vector<Sample<D>> out;
   out.reserve(targets.size());
@@ -162,7 +350,12 @@ void place_exact_parallel(const ArcLengthTable<D>& table, std::span<const double
   // Below a few thousand targets a thread costs more than it saves.
   const std::size_t n = targets.size();
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 4096)));
+  const bool sorted = std::is_sorted(targets.begin(), targets.end());
   const auto work = [&](std::size_t begin, std::size_t end) {
+    if (sorted) {
+      place_exact_sorted<D>(table, targets.subspan(begin, end - begin), out.subspan(begin, end - begin));
+      return;
+    }
     ExactPlacer<D> placer(table);
     for (std::size_t k = begin; k < end; ++k) out[k] = placer.place(targets[k]);
   };
@@ -191,6 +384,8 @@ template void place_exact_parallel<2>(const ArcLengthTable<2>&, std::span<const 
 template void place_exact_parallel<3>(const ArcLengthTable<3>&, std::span<const double>, std::span<Sample<3>>, unsigned);
 template class ExactPlacer<2>;
 template class ExactPlacer<3>;
+template void place_exact_sorted<2>(const ArcLengthTable<2>&, std::span<const double>, std::span<Sample<2>>);
+template void place_exact_sorted<3>(const ArcLengthTable<3>&, std::span<const double>, std::span<Sample<3>>);
 template std::vector<Sample<2>> place_exact<2>(const ArcLengthTable<2>&, std::span<const double>);
 template std::vector<Sample<3>> place_exact<3>(const ArcLengthTable<3>&, std::span<const double>);
 

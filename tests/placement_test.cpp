@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 
 #include "splinepace/error.hpp"
@@ -173,4 +174,96 @@ TEST(PlaceExact, ParallelAgreesWithSequential) {
   std::vector<double> bad(10000, 2 * table.path_length());
   std::vector<Sample<2>> out(bad.size());
   EXPECT_THROW(place_exact_parallel<2>(table, bad, out, 2), Error);
+}
+
+namespace {
+
+/// Dense targets (hundreds per panel, so the batch path of place_exact_sorted runs) against
+/// the one-at-a-time march and the independent long-double reference.
+template <int D>
+void check_batch_against_march_and_reference(unsigned seed, std::size_t points, std::size_t count) {
+  const auto raw = reference::random_walk(points, D, seed, 2.0);
+  const auto spline = fit_cubic_spline<D>(test::to_vecs<D>(raw), {});
+  const ArcLengthTable<D> table(spline);
+  const double L = table.path_length(), step = L / static_cast<double>(count - 1);
+  const auto targets = map_to_targets(uniform_positions(count), L);
+  std::vector<Sample<D>> batch(count);
+  place_exact_sorted<D>(table, targets, batch);
+  ExactPlacer<D> march(table);
+  const auto ref = reference::fit(raw, reference::Param::chord, reference::Ends::natural, {}, {});
+  for (std::size_t k = 0; k < count; ++k) {
+    const Sample<D> m = march.place(targets[k]);
+    // Both are exact to rounding: the parameters agree to rounding of the knot values, and
+    // s at the batch's parameter (the table's 8-point rule from the panel start, another path
+    // than the batch's) is the target to a few ulps of L.
+    ASSERT_EQ(batch[k].segment, m.segment) << k;
+    ASSERT_NEAR(batch[k].t, m.t, 64 * DBL_EPSILON * std::max(1.0, spline.knots().back())) << k;
+    const double s_at = table.length_at(SegmentParam{batch[k].segment, batch[k].t});
+    ASSERT_LE(std::fabs(s_at - targets[k]), 8 * DBL_EPSILON * L) << k;
+    ASSERT_LE(std::fabs(batch[k].s - s_at), 8 * DBL_EPSILON * L) << k;
+    EXPECT_EQ(batch[k].target, targets[k]);
+    if (k % 1999 == 0) {
+      // The independent reference (adaptive Simpson in long double, ~1e-13 of L): the
+      // issue's criterion is 1e-9 of the ideal step.
+      const double ref_s = static_cast<double>(reference::arc_length_to(ref, static_cast<long double>(batch[k].tau)));
+      ASSERT_LE(std::fabs(ref_s - targets[k]), std::max(1e-9 * step, 1e-12 * L)) << k;
+    }
+  }
+  EXPECT_EQ(batch.front().point, spline.points()[0]);
+  EXPECT_EQ(batch.back().point, spline.path_end_point());
+}
+
+}  // namespace
+
+TEST(PlaceExactSorted, DenseTargetsAgreeWithTheMarchAndTheReference) {
+  check_batch_against_march_and_reference<2>(7, 40, 20000);
+  check_batch_against_march_and_reference<2>(8, 200, 30000);
+  check_batch_against_march_and_reference<3>(9, 40, 20000);
+}
+
+TEST(PlaceExactSorted, EveryRuleAndTheFallbacks) {
+  // Uneven targets (ease, accel from rest: dense at one end, sparse at the other), a cusp
+  // (zero speed inside the path) and huge coordinates (squares out of range) take the
+  // march for part of the targets; all must sit on their targets.
+  std::vector<Vec2> cusp{{{0, 0}}, {{1, 1}}, {{2, 0}}, {{1, 1}}, {{0, 2}}};
+  const auto huge = test::to_vecs<2>(reference::random_walk(30, 2, 3, 2.0));
+  std::vector<Vec2> scaled;
+  for (const auto& p : huge) scaled.push_back(p * 1e149);
+  for (const auto& pts : {cusp, scaled, test::to_vecs<2>(reference::random_walk(50, 2, 5, 2.0))}) {
+    const auto spline = fit_cubic_spline<2>(pts, {});
+    const ArcLengthTable<2> table(spline);
+    const double L = table.path_length();
+    for (int rule = 0; rule < 2; ++rule) {
+      std::vector<double> targets(5000);
+      for (std::size_t k = 0; k < targets.size(); ++k) {
+        const double x = static_cast<double>(k) / static_cast<double>(targets.size() - 1);
+        targets[k] = L * (rule == 0 ? x * x : 0.5 - 0.5 * std::cos(3.14159265358979323846 * x));
+      }
+      targets.back() = L;
+      std::vector<Sample<2>> out(targets.size());
+      place_exact_sorted<2>(table, targets, out);
+      double prev = -1;
+      for (std::size_t k = 0; k < targets.size(); ++k) {
+        ASSERT_NEAR(table.length_at(SegmentParam{out[k].segment, out[k].t}), targets[k], 1e-12 * L) << k;
+        ASSERT_GE(out[k].s, prev);
+        prev = out[k].s;
+      }
+    }
+  }
+}
+
+TEST(PlaceExactSorted, RefusesDecreasingTargetsAndAWrongSize) {
+  const auto spline = fit_cubic_spline<2>(test::to_vecs<2>(reference::random_walk(10, 2, 1, 2.0)), {});
+  const ArcLengthTable<2> table(spline);
+  std::vector<double> down{0.0, 2.0, 1.0};
+  std::vector<Sample<2>> out(3);
+  EXPECT_THROW(place_exact_sorted<2>(table, down, out), Error);
+  std::vector<double> beyond{0.0, 2 * table.path_length()};
+  std::vector<Sample<2>> two(2);
+  EXPECT_THROW(place_exact_sorted<2>(table, beyond, two), Error);
+  EXPECT_THROW(place_exact_sorted<2>(table, down, two), Error);
+  // place_exact takes any order and gives the same samples either way.
+  const std::vector<double> shuffled{1.0, 0.5, 2.0};
+  const auto any = place_exact(table, shuffled);
+  EXPECT_NEAR(any[1].s, 0.5, 1e-15);
 }

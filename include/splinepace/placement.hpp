@@ -63,7 +63,20 @@ class ExactPlacer {
   double dv_ = 0.0;
 };
 
-/// Places every target with ExactPlacer.
+/// The exact method for targets that do not decrease (every rule's), in batches: per panel of
+/// the arc-length table, each target starts from a quintic Hermite seed of t(s), its arc
+/// length is the previous seed's plus a 4-point rule between the two seeds, and Halley steps
+/// finish it to rounding with the same stopping test as ExactPlacer. No sample waits for the
+/// one before, so the work pipelines (about 3x the serial march's speed on the benchmark).
+/// Panels with fewer than 16 targets, and any sample whose test fails, go to ExactPlacer.
+/// The results agree with ExactPlacer's to rounding.
+/// @throws Error (invalid_argument) for a target outside [0, path length], a decreasing
+///         target, or an `out` of another size.
+template <int D>
+void place_exact_sorted(const ArcLengthTable<D>& table, std::span<const double> targets, std::span<Sample<D>> out);
+
+/// Places every target with the exact method (place_exact_sorted when they do not decrease,
+/// else ExactPlacer one at a time).
 template <int D>
 std::vector<Sample<D>> place_exact(const ArcLengthTable<D>& table, std::span<const double> targets);
 
