@@ -67,7 +67,7 @@ class ExactPlacer {
 /// the arc-length table, each target starts from a quintic Hermite seed of t(s), its arc
 /// length is the previous seed's plus a 4-point rule between the two seeds, and Halley steps
 /// finish it to rounding with the same stopping test as ExactPlacer. No sample waits for the
-/// one before, so the work pipelines (about 3x the serial march's speed on the benchmark).
+/// one before, so more of the work overlaps (40 against 57 ns per sample on the benchmark).
 /// Panels with fewer than 16 targets, and any sample whose test fails, go to ExactPlacer.
 /// The results agree with ExactPlacer's to rounding.
 /// @throws Error (invalid_argument) for a target outside [0, path length], a decreasing

@@ -336,7 +336,7 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
   if (inverse) fast_placer.emplace(*inverse);
   // The exact method places chunks of targets on --threads workers (contiguous ranges, one
   // march each) and streams them out in order.
-  constexpr std::size_t chunk_size = std::size_t{1} << 16;
+  constexpr std::size_t chunk_size = std::size_t{1} << 14;
   std::vector<Sample<D>> chunk;
   std::vector<Placement> chunk_at;  // where each sample of the chunk goes (kept for laps)
   std::vector<double> chunk_targets;
