@@ -1,0 +1,224 @@
+// Baselines a user would otherwise write, on the same curve as place_bench.cpp (N = 10^4
+// random-walk points, natural spline, chord parameter), built from Debian's packages:
+//   - Boost.Math: a per-segment arc-length table by gauss_kronrod<double, 15> (adaptive),
+//     then a march over the increasing targets: newton_raphson_iterate from the previous
+//     sample, each s(t) the previous arc length plus one 15-point rule over the short interval;
+//   - GSL: gsl_spline (natural cubic, x and y over the same chord-length knots), arc lengths by
+//     gsl_integration_qag (Gauss-Kronrod 21), and a march: Brent's method
+//     (gsl_root_fsolver_brent) from the previous sample to the segment end, each evaluation a
+//     qag integral over the short interval.
+// Each reports ns per sample and its worst |s - L| over the ideal step L/(M-1), s measured by
+// splinepace's exact arc length at the sample's parameter (the curves are the same spline).
+#include <benchmark/benchmark.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_roots.h>
+#include <gsl/gsl_spline.h>
+
+#include <algorithm>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/tools/roots.hpp>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "bench_curves.hpp"
+#include "splinepace/arc_length.hpp"
+#include "splinepace/cubic_spline.hpp"
+#include "splinepace/placement.hpp"
+#include "splinepace/rules.hpp"
+
+namespace {
+
+constexpr std::size_t kPoints = 10000;
+
+/// Worst |s(tau_k) - L_k| over the ideal step, s from splinepace's exact table.
+double step_error(const splinepace::ArcLengthTable<2>& table, const std::vector<double>& tau,
+                  const std::vector<double>& targets) {
+  const double step = table.path_length() / static_cast<double>(targets.size() - 1);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < tau.size(); ++k)
+    worst = std::max(worst, std::fabs(table.length_at(tau[k]) - targets[k]) / step);
+  return worst;
+}
+
+std::vector<double> uniform_targets(double length, std::size_t count) {
+  std::vector<double> targets(count);
+  for (std::size_t k = 1; k <= count; ++k) targets[k - 1] = splinepace::uniform_target(k, count, length);
+  return targets;
+}
+
+// ---- Boost.Math: gauss_kronrod table + newton_raphson_iterate -------------------------------
+
+struct BoostComposite {
+  const splinepace::CubicSpline<2>& spline;
+  std::vector<double> cumulative;  // arc length at each knot
+  // The march: the previous sample's segment, parameter and arc length within the segment.
+  std::size_t seg_index = 0;
+  double t_prev = 0.0, s_prev = 0.0;
+
+  static double speed(const splinepace::Segment<2>& seg, double t) { return splinepace::norm(seg.first_derivative(t)); }
+  static double length(const splinepace::Segment<2>& seg, double a, double b, unsigned depth) {
+    return boost::math::quadrature::gauss_kronrod<double, 15>::integrate([&](double x) { return speed(seg, x); }, a, b,
+                                                                          depth, 1e-10);
+  }
+  explicit BoostComposite(const splinepace::CubicSpline<2>& s) : spline(s), cumulative{0.0} {
+    for (std::size_t i = 0; i < s.path_segment_count(); ++i)
+      cumulative.push_back(cumulative.back() + length(s.segments()[i], 0.0, s.segments()[i].h, 15));
+  }
+  /// Targets in increasing order: Newton from the previous sample, each s(t) the previous
+  /// arc length plus one (non-adaptive) 15-point Gauss-Kronrod rule over the short interval.
+  double tau_at(double target) {
+    if (target >= cumulative[seg_index + 1] || target < cumulative[seg_index]) {
+      const auto it = std::upper_bound(cumulative.begin(), cumulative.end() - 1, target);
+      seg_index = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, it - cumulative.begin() - 1));
+      t_prev = 0.0;
+      s_prev = 0.0;
+    }
+    const splinepace::Segment<2>& seg = spline.segments()[seg_index];
+    const double r = target - cumulative[seg_index];
+    const double guess = std::min(seg.h, t_prev + (r - s_prev) / std::max(speed(seg, t_prev), 1e-300));
+    std::uintmax_t iterations = 50;
+    const double a = t_prev, sa = s_prev;
+    const double t = boost::math::tools::newton_raphson_iterate(
+        [&](double x) { return std::make_pair(sa + length(seg, a, x, 5) - r, speed(seg, x)); }, guess, a, seg.h, 52,
+        iterations);
+    t_prev = t;
+    s_prev = sa + length(seg, a, t, 5);
+    return spline.knots()[seg_index] + t;
+  }
+};
+
+void BM_BaselineBoost(benchmark::State& state) {
+  const auto spline = splinepace::fit_cubic_spline<2>(bench::random_walk(kPoints), {});
+  const splinepace::ArcLengthTable<2> table(spline);
+  const auto count = static_cast<std::size_t>(state.range(0));
+  const auto targets = uniform_targets(table.path_length(), count);
+  std::vector<double> tau(count);
+  for (auto _ : state) {
+    BoostComposite boost_way(spline);  // its table counts, as in BM_SplinepaceWholeJob
+    for (std::size_t k = 0; k < count; ++k) tau[k] = boost_way.tau_at(targets[k]);
+    benchmark::DoNotOptimize(tau.data());
+  }
+  bench::report_per_sample(state, count);
+  state.counters["step_error"] = step_error(table, tau, targets);
+}
+BENCHMARK(BM_BaselineBoost)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+// ---- GSL: gsl_spline + gsl_integration_qag + Brent ----------------------------------------
+
+struct GslComposite {
+  std::vector<double> knots;
+  std::unique_ptr<gsl_spline, decltype(&gsl_spline_free)> x{nullptr, gsl_spline_free}, y{nullptr, gsl_spline_free};
+  std::unique_ptr<gsl_interp_accel, decltype(&gsl_interp_accel_free)> acc{gsl_interp_accel_alloc(), gsl_interp_accel_free};
+  std::unique_ptr<gsl_integration_workspace, decltype(&gsl_integration_workspace_free)> work{
+      gsl_integration_workspace_alloc(64), gsl_integration_workspace_free};
+  std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver{gsl_root_fsolver_alloc(gsl_root_fsolver_brent),
+                                                                             gsl_root_fsolver_free};
+  std::vector<double> cumulative;
+  std::size_t seg = 0;  // the march: the previous sample
+  double t_prev = 0.0, s_prev = 0.0;
+
+  explicit GslComposite(const std::vector<splinepace::Vec2>& pts) {
+    std::vector<double> xs, ys;
+    double tau = 0.0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (i) tau += splinepace::norm(pts[i] - pts[i - 1]);
+      knots.push_back(tau);
+      xs.push_back(pts[i][0]);
+      ys.push_back(pts[i][1]);
+    }
+    x.reset(gsl_spline_alloc(gsl_interp_cspline, pts.size()));
+    y.reset(gsl_spline_alloc(gsl_interp_cspline, pts.size()));
+    gsl_spline_init(x.get(), knots.data(), xs.data(), pts.size());
+    gsl_spline_init(y.get(), knots.data(), ys.data(), pts.size());
+    cumulative.push_back(0.0);
+    for (std::size_t i = 0; i + 1 < knots.size(); ++i) cumulative.push_back(cumulative.back() + length(knots[i], knots[i + 1]));
+  }
+  double speed(double t) {
+    const double dx = gsl_spline_eval_deriv(x.get(), t, acc.get()), dy = gsl_spline_eval_deriv(y.get(), t, acc.get());
+    return std::hypot(dx, dy);
+  }
+  double length(double a, double b) {
+    gsl_function f{[](double t, void* self) { return static_cast<GslComposite*>(self)->speed(t); }, this};
+    double result = 0.0, error = 0.0;
+    gsl_integration_qag(&f, a, b, 1e-13, 1e-11, 64, GSL_INTEG_GAUSS21, work.get(), &result, &error);
+    return result;
+  }
+  /// Targets in increasing order: Brent on [previous sample, segment end], each evaluation
+  /// the previous arc length plus a qag integral over the short interval.
+  double tau_at(double target) {
+    if (target >= cumulative[seg + 1] || target < cumulative[seg]) {
+      const auto it = std::upper_bound(cumulative.begin(), cumulative.end() - 1, target);
+      seg = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, it - cumulative.begin() - 1));
+      t_prev = knots[seg];
+      s_prev = cumulative[seg];
+    }
+    const double b = knots[seg + 1];
+    if (target <= s_prev) return t_prev;
+    struct Ctx {
+      GslComposite* self;
+      double a, r;
+    } ctx{this, t_prev, target - s_prev};
+    gsl_function f{[](double t, void* p) {
+                     auto* c = static_cast<Ctx*>(p);
+                     return c->self->length(c->a, t) - c->r;
+                   },
+                   &ctx};
+    gsl_root_fsolver_set(solver.get(), &f, t_prev, b);
+    double t = t_prev;
+    for (int iteration = 0; iteration < 100; ++iteration) {
+      gsl_root_fsolver_iterate(solver.get());
+      t = gsl_root_fsolver_root(solver.get());
+      if (gsl_root_test_interval(gsl_root_fsolver_x_lower(solver.get()), gsl_root_fsolver_x_upper(solver.get()), 1e-12, 0) ==
+          GSL_SUCCESS)
+        break;
+    }
+    s_prev += length(t_prev, t);
+    t_prev = t;
+    return t;
+  }
+};
+
+void BM_BaselineGsl(benchmark::State& state) {
+  gsl_set_error_handler_off();
+  const auto pts = bench::random_walk(kPoints);
+  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
+  const splinepace::ArcLengthTable<2> table(spline);
+  const auto count = static_cast<std::size_t>(state.range(0));
+  const auto targets = uniform_targets(table.path_length(), count);
+  std::vector<double> tau(count);
+  for (auto _ : state) {
+    GslComposite gsl_way(pts);
+    for (std::size_t k = 0; k < count; ++k) tau[k] = gsl_way.tau_at(targets[k]);
+    benchmark::DoNotOptimize(tau.data());
+  }
+  bench::report_per_sample(state, count);
+  state.counters["step_error"] = step_error(table, tau, targets);
+}
+BENCHMARK(BM_BaselineGsl)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+// ---- splinepace on the same terms: fit, table and placement inside the loop ---------------
+
+void BM_SplinepaceWholeJob(benchmark::State& state) {
+  const auto pts = bench::random_walk(kPoints);
+  const auto count = static_cast<std::size_t>(state.range(0));
+  std::vector<splinepace::Sample<2>> out(count);
+  std::vector<double> tau(count), targets;
+  for (auto _ : state) {
+    const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
+    const splinepace::ArcLengthTable<2> table(spline);
+    targets = uniform_targets(table.path_length(), count);
+    splinepace::place_exact_sorted<2>(table, targets, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
+  const splinepace::ArcLengthTable<2> table(spline);
+  for (std::size_t k = 0; k < count; ++k) tau[k] = out[k].tau;
+  bench::report_per_sample(state, count);
+  state.counters["step_error"] = step_error(table, tau, targets);
+}
+BENCHMARK(BM_SplinepaceWholeJob)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
