@@ -119,7 +119,10 @@ Sample<D> ExactPlacer<D>::place(double target) {
       const double inv_v = 1.0 / v;
       dv = dot(d1, seg.second_derivative(t)) * inv_v;
       const double newton = -f * inv_v;
-      const double dt = newton * (1.0 - 0.5 * newton * dv * inv_v);
+      // The expansion 1 - x of Halley's 1 / (1 + x) holds for small x only: far from the root
+      // (x near 1 it gave a zero step, found by fuzzing) take Newton's step instead.
+      const double x = 0.5 * newton * dv * inv_v;
+      const double dt = std::fabs(x) < 0.25 ? newton * (1.0 - x) : newton;
       const double halley = t + dt;
       if (halley >= lo && halley <= hi) {
         next = halley;
@@ -127,7 +130,9 @@ Sample<D> ExactPlacer<D>::place(double target) {
         // In units of the panel width, so that nothing overflows at huge coordinates.
         const double cw = dv * inv_v * width, r = std::fabs(dt) / width;
         converged = r * r * r * (cw * cw + 1.0) <= DBL_EPSILON * std::max(std::fabs(next), width) / width;
-        residual = f + dt * (v + 0.5 * dv * dt);  // the Taylor model of f at `next`
+        // The Taylor model of f at `next` (first order after a Newton step: far from the root
+        // the second-order term means nothing and can overflow).
+        residual = std::fabs(x) < 0.25 ? f + dt * (v + 0.5 * dv * dt) : f + dt * v;
       }
     }
     if (next == t) break;
@@ -196,6 +201,14 @@ void place_panel(const ArcLengthTable<D>& tab, std::size_t p, const double* targ
   const double q2h = 0.5 * c0, q3 = 10.0 * r0 - 4.0 * r1 + 0.5 * r2, q4 = -15.0 * r0 + 7.0 * r1 - r2,
                q5 = 6.0 * r0 - 3.0 * r1 + 0.5 * r2;
   const double inv_ell = 1.0 / ell, inv_width = 1.0 / width;
+  // A panel that ends at a stop (speed near zero: a cusp, or a 1D path turning back) has no
+  // usable Hermite seed (dt/ds is infinite there): the march takes it.
+  const double mean_speed = ell * inv_width;
+  if (!(va > 1e-3 * mean_speed && vb > 1e-3 * mean_speed && std::isfinite(q3) && std::isfinite(q4) &&
+        std::isfinite(q5) && std::isfinite(c0) && std::isfinite(c1))) {
+    std::fill(redo, redo + count, true);
+    return;
+  }
   // Rounding floor of the step, in units of the width (as in ExactPlacer::place).
   const double floor = DBL_EPSILON * std::max(std::fabs(b), width) * inv_width;
   // P' = p1 + t (p2 + t p3), P'' = q1 + t q2 and the constant third derivative q2, per
@@ -243,9 +256,13 @@ void place_panel(const ArcLengthTable<D>& tab, std::size_t p, const double* targ
     local[i] = half * (wt[0] * (std::sqrt(g0) + std::sqrt(g3)) + wt[1] * (std::sqrt(g1) + std::sqrt(g2)));
   }
   for (std::size_t i = 1; i < count; ++i) local[i] += local[i - 1];  // arc length from the panel start
-  for (std::size_t i = 0; i < count; ++i) {  // one step to the root, checked
-    const double u = targets[i] - s_a, t0 = seed[i];
-    const double f0 = local[i] - u;
+  // One step from (t0, f0 = s(t0) - L): solves the fourth-order Taylor model of f by series
+  // reversion; `ok` when the step is short and its predicted error below rounding.
+  struct Step {
+    double t, residual;
+    bool ok;
+  };
+  const auto step = [&](double t0, double f0) {
     // v and its derivatives from g = |P'|^2: g' = 2 P'.P'', g'' = 2 (|P''|^2 + P'.P'''),
     // g''' = 6 P''.P'''.
     double sq = 0.0, d12 = 0.0, d22 = 0.0, d13 = 0.0, d23 = 0.0;
@@ -270,14 +287,30 @@ void place_panel(const ArcLengthTable<D>& tab, std::size_t p, const double* targ
     const double z = -f0 * inv_v;
     const double e = z * (1.0 + z * (c2 + z * (c3 + z * c4)));
     // Predicted error: the first neglected term, estimated as the last one times
-    // |z| (|c2| + 1/width) (the ratio of consecutive terms).
+    // |z| (|c2| + 1/width) (the ratio of consecutive terms). And the step must be short:
+    // within 1e-3 of the width the Taylor series converges fast on a panel the 8-point rule
+    // resolves (its nearest singularity is several widths away), and a model whose higher
+    // coefficients happen to vanish at t0 (P'' = 0 at a natural end) cannot pass a far seed
+    // off as converged.
     const double next = std::fabs(c4 * z * z * z * z) * std::fabs(z) * (std::fabs(c2) + inv_width);
     const double t = t0 + e;
-    redo[i] = !(next * inv_width <= floor && t >= a && t <= b);
     const double residual = f0 + e * (v + e * (0.5 * v1 + e * (v2 * (1.0 / 6.0) + e * (v3 * (1.0 / 24.0)))));
+    return Step{t, residual, std::fabs(z) <= 1e-3 * width && next * inv_width <= floor && t >= a && t <= b};
+  };
+  for (std::size_t i = 0; i < count; ++i) {  // a step to the root, checked; a second if needed
+    const double u = targets[i] - s_a;
+    Step r = step(seed[i], local[i] - u);
+    if (!r.ok && r.t > a && r.t < b && std::fabs(r.t - seed[i]) <= 0.125 * width) {
+      // A seed too far for one step (a few per cent of them): the arc length at the first
+      // step's result by a 4-point rule from the seed, then a step from there.
+      const double t1 = r.t;
+      r = step(t1, local[i] + gauss4_arc_length(seg, seed[i], t1) - u);
+    }
+    redo[i] = !r.ok;
+    const double t = r.t;
     Vec<D> point;
     for (int c = 0; c < D; ++c) point[c] = ((seg.a[3][c] * t + seg.a[2][c]) * t + seg.a[1][c]) * t + seg.a[0][c];
-    out[i] = {seg_index, t, knot + t, point, s_a + (u + residual), targets[i]};
+    out[i] = {seg_index, t, knot + t, point, s_a + (u + r.residual), targets[i]};
   }
   // Squares out of range (coordinates beyond ~1e145): ExactPlacer, which then uses norm().
   if (!(lo_sq > 1e-290 && hi_sq < 1e290)) std::fill(redo, redo + count, true);
