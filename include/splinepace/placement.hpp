@@ -65,11 +65,13 @@ class ExactPlacer {
 
 /// The exact method for targets that do not decrease (every rule's), in batches: per panel of
 /// the arc-length table, each target starts from a quintic Hermite seed of t(s), its arc
-/// length is the previous seed's plus a 4-point rule between the two seeds, and Halley steps
-/// finish it to rounding with the same stopping test as ExactPlacer. No sample waits for the
-/// one before, so more of the work overlaps (40 against 57 ns per sample on the benchmark).
-/// Panels with fewer than 16 targets, and any sample whose test fails, go to ExactPlacer.
-/// The results agree with ExactPlacer's to rounding.
+/// length is the previous seed's plus a 4-point rule between the two seeds, and one step that
+/// solves the fourth-order Taylor model of s(t) - L (two for a far seed) finishes it, accepted
+/// when the step is within 1e-3 of the panel width and its predicted error below rounding. No
+/// sample waits for the one before, so more of the work overlaps (about 0.75 of the serial
+/// march's time on the benchmark). Panels with fewer than 4 targets, panels that end where
+/// the speed nearly vanishes, coordinates near the 1e+-150 limits and any sample whose test
+/// fails go to ExactPlacer. The results agree with ExactPlacer's to rounding.
 /// @throws Error (invalid_argument) for a target outside [0, path length], a decreasing
 ///         target, or an `out` of another size.
 template <int D>
