@@ -29,10 +29,11 @@ struct PanelBuilder {
   std::vector<double>& starts;
   std::vector<double>& lengths;
 
-  void adapt(double a, double b, int depth) {
-    const double whole = gauss_arc_length(seg, a, b);
+  /// `whole` is the 8-point rule on [a, b], which the parent computed as one of its halves.
+  void adapt(double a, double b, double whole, int depth) {
     const double mid = 0.5 * (a + b);
-    const double halves = gauss_arc_length(seg, a, mid) + gauss_arc_length(seg, mid, b);
+    const double left = gauss_arc_length(seg, a, mid), right = gauss_arc_length(seg, mid, b);
+    const double halves = left + right;
     const double err = std::fabs(whole - halves);
     // (b - a) / h first: tol * (b - a) overflows for coordinates beyond ~1e150.
     const bool resolved = err <= tol * ((b - a) / seg.h) || err <= 4 * DBL_EPSILON * halves;
@@ -43,8 +44,8 @@ struct PanelBuilder {
       lengths.push_back(halves);
       return;
     }
-    adapt(a, mid, depth + 1);
-    adapt(mid, b, depth + 1);
+    adapt(a, mid, left, depth + 1);
+    adapt(mid, b, right, depth + 1);
   }
 };
 
@@ -72,11 +73,15 @@ ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline) : spline_(&splin
       if (fast_norm(seg.first_derivative(r)) < 0.125 * end_speed) cuts.push_back(r);
     cuts.push_back(seg.h);
     double rough = 0.0;
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) rough += gauss_arc_length(seg, cuts[k], cuts[k + 1]);
+    std::vector<double> pieces;
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      pieces.push_back(gauss_arc_length(seg, cuts[k], cuts[k + 1]));
+      rough += pieces.back();
+    }
     starts.clear();
     lengths.clear();
     PanelBuilder<D> builder{seg, 1e-14 * rough, starts, lengths};
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) builder.adapt(cuts[k], cuts[k + 1], 0);
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) builder.adapt(cuts[k], cuts[k + 1], pieces[k], 0);
     segment_panel_[i] = panel_t_.size();
     knot_length_[i] = sum + comp;
     for (std::size_t k = 0; k < starts.size(); ++k) {

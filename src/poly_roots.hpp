@@ -25,6 +25,9 @@ double bisect_root(const std::array<double, N>& c, double lo, double hi) {
   std::array<double, (N > 1 ? N - 1 : 1)> d{};
   for (std::size_t k = 1; k < N; ++k) d[k - 1] = c[k] * static_cast<double>(k);
   const bool rising = horner(c, lo) < 0;
+  // Converged to rounding of the interval's scale, not of the root: a root at or near 0 would
+  // otherwise be refined to the last subnormal (about a hundred bisections).
+  const double scale = std::max({std::fabs(lo), std::fabs(hi), hi - lo});
   double x = 0.5 * (lo + hi);
   for (int it = 0; it < 200; ++it) {
     const double px = horner(c, x);
@@ -34,8 +37,8 @@ double bisect_root(const std::array<double, N>& c, double lo, double hi) {
     const double dpx = horner(d, x);
     double next = dpx != 0.0 ? x - px / dpx : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (next == x || !(hi - lo > 4 * 2.220446049250313e-16 * std::max(std::fabs(lo), std::fabs(hi)))) return next;
-    if (std::fabs(next - x) <= 2.220446049250313e-16 * std::fabs(x)) return next;
+    if (next == x || !(hi - lo > 4 * 2.220446049250313e-16 * scale)) return next;
+    if (std::fabs(next - x) <= 2.220446049250313e-16 * std::max(std::fabs(x), 1e-3 * scale)) return next;
     x = next;
   }
   return x;
