@@ -16,7 +16,7 @@ namespace {
 /// P' = u + v t + w t^2 (u = a1, v = 2 a2, w = 3 a3) and P'' = v + 2 w t:
 ///   P'.P'' = u.v + (2 u.w + v.v) t + 3 v.w t^2 + 2 w.w t^3.
 template <int D>
-std::vector<double> speed_critical_points(const Segment<D>& seg) {
+detail::Roots<3> speed_critical_points(const Segment<D>& seg) {
   const Vec<D> u = seg.a[1], v = seg.a[2] * 2.0, w = seg.a[3] * 3.0;
   const std::array<double, 4> c{dot(u, v), 2.0 * dot(u, w) + dot(v, v), 3.0 * dot(v, w), 2.0 * dot(w, w)};
   return detail::roots_in(c, 0.0, seg.h);

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <vector>
 
 namespace splinepace::detail {
 
@@ -44,30 +43,40 @@ double bisect_root(const std::array<double, N>& c, double lo, double hi) {
   return x;
 }
 
+/// Up to N roots, in a fixed array: the root finding allocates nothing.
+template <std::size_t N>
+struct Roots {
+  std::array<double, N> value{};
+  std::size_t size = 0;
+  const double* begin() const { return value.data(); }
+  const double* end() const { return value.data() + size; }
+};
+
 /// Real roots of the polynomial with coefficients c (ascending powers) in the open
 /// interval (lo, hi), in increasing order. A root of even multiplicity is found only where
 /// the polynomial is exactly 0 at a critical point.
 template <std::size_t N>
-std::vector<double> roots_in(const std::array<double, N>& c, double lo, double hi) {
-  std::vector<double> cuts{lo};
+Roots<(N > 1 ? N - 1 : 1)> roots_in(const std::array<double, N>& c, double lo, double hi) {
+  // The derivative's roots cut (lo, hi) into pieces where c is monotone.
+  std::array<double, N + 1> cuts{};
+  std::size_t n_cuts = 0;
+  cuts[n_cuts++] = lo;
   if constexpr (N > 2) {
     std::array<double, N - 1> d{};
     for (std::size_t k = 1; k < N; ++k) d[k - 1] = c[k] * static_cast<double>(k);
-    for (double r : roots_in(d, lo, hi)) cuts.push_back(r);
+    for (double r : roots_in(d, lo, hi)) cuts[n_cuts++] = r;
   }
-  cuts.push_back(hi);
-  std::vector<double> out;
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+  cuts[n_cuts++] = hi;
+  Roots<(N > 1 ? N - 1 : 1)> out;
+  for (std::size_t i = 0; i + 1 < n_cuts && out.size < out.value.size(); ++i) {
     const double a = cuts[i], b = cuts[i + 1];
     const double pa = horner(c, a), pb = horner(c, b);
-    if (pa == 0.0 && a > lo) {
-      if (out.empty() || out.back() != a) out.push_back(a);
-    } else if ((pa < 0) != (pb < 0) && pb != 0.0) {
-      out.push_back(bisect_root(c, a, b));
-    }
+    double root = 0.0;
+    if (pa == 0.0 && a > lo) root = a;
+    else if ((pa < 0) != (pb < 0) && pb != 0.0) root = bisect_root(c, a, b);
+    else continue;
+    if (out.size == 0 || out.value[out.size - 1] < root) out.value[out.size++] = root;  // increasing, no repeats
   }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 
