@@ -43,12 +43,6 @@ double step_error(const splinepace::ArcLengthTable<2>& table, const std::vector<
   return worst;
 }
 
-std::vector<double> uniform_targets(double length, std::size_t count) {
-  std::vector<double> targets(count);
-  for (std::size_t k = 1; k <= count; ++k) targets[k - 1] = splinepace::uniform_target(k, count, length);
-  return targets;
-}
-
 // ---- Boost.Math: gauss_kronrod table + newton_raphson_iterate -------------------------------
 
 struct BoostComposite {
@@ -91,18 +85,17 @@ struct BoostComposite {
 };
 
 void BM_BaselineBoost(benchmark::State& state) {
-  const auto spline = splinepace::fit_cubic_spline<2>(bench::random_walk(kPoints), {});
-  const splinepace::ArcLengthTable<2> table(spline);
+  const bench::Walk walk(kPoints);
   const auto count = static_cast<std::size_t>(state.range(0));
-  const auto targets = uniform_targets(table.path_length(), count);
+  const auto targets = walk.uniform_targets(count);
   std::vector<double> tau(count);
   for (auto _ : state) {
-    BoostComposite boost_way(spline);  // its table counts, as in BM_SplinepaceWholeJob
+    BoostComposite boost_way(walk.spline);  // its table counts, as in BM_SplinepaceWholeJob
     for (std::size_t k = 0; k < count; ++k) tau[k] = boost_way.tau_at(targets[k]);
     benchmark::DoNotOptimize(tau.data());
   }
   bench::report_per_sample(state, count);
-  state.counters["step_error"] = step_error(table, tau, targets);
+  state.counters["step_error"] = step_error(walk.table, tau, targets);
 }
 BENCHMARK(BM_BaselineBoost)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
@@ -184,10 +177,9 @@ struct GslComposite {
 void BM_BaselineGsl(benchmark::State& state) {
   gsl_set_error_handler_off();
   const auto pts = bench::random_walk(kPoints);
-  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
-  const splinepace::ArcLengthTable<2> table(spline);
+  const bench::Walk walk(kPoints);  // the same points
   const auto count = static_cast<std::size_t>(state.range(0));
-  const auto targets = uniform_targets(table.path_length(), count);
+  const auto targets = walk.uniform_targets(count);
   std::vector<double> tau(count);
   for (auto _ : state) {
     GslComposite gsl_way(pts);
@@ -195,7 +187,7 @@ void BM_BaselineGsl(benchmark::State& state) {
     benchmark::DoNotOptimize(tau.data());
   }
   bench::report_per_sample(state, count);
-  state.counters["step_error"] = step_error(table, tau, targets);
+  state.counters["step_error"] = step_error(walk.table, tau, targets);
 }
 BENCHMARK(BM_BaselineGsl)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
@@ -209,15 +201,14 @@ void BM_SplinepaceWholeJob(benchmark::State& state) {
   for (auto _ : state) {
     const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
     const splinepace::ArcLengthTable<2> table(spline);
-    targets = uniform_targets(table.path_length(), count);
+    targets = splinepace::map_to_targets(splinepace::uniform_positions(count), table.path_length());
     splinepace::place_exact_sorted<2>(table, targets, out);
     benchmark::DoNotOptimize(out.data());
   }
-  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
-  const splinepace::ArcLengthTable<2> table(spline);
+  const bench::Walk walk(kPoints);
   for (std::size_t k = 0; k < count; ++k) tau[k] = out[k].tau;
   bench::report_per_sample(state, count);
-  state.counters["step_error"] = step_error(table, tau, targets);
+  state.counters["step_error"] = step_error(walk.table, tau, targets);
 }
 BENCHMARK(BM_SplinepaceWholeJob)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 

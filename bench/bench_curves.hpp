@@ -7,6 +7,9 @@
 #include <random>
 #include <vector>
 
+#include "splinepace/arc_length.hpp"
+#include "splinepace/cubic_spline.hpp"
+#include "splinepace/rules.hpp"
 #include "splinepace/vec.hpp"
 
 namespace bench {
@@ -25,6 +28,20 @@ inline std::vector<splinepace::Vec2> random_walk(std::size_t n, unsigned seed = 
   }
   return pts;
 }
+
+/// The natural spline (chord parameter) through random_walk(n) and its arc-length table; not
+/// copyable, as the table points to the spline.
+struct Walk {
+  splinepace::CubicSpline<2> spline;
+  splinepace::ArcLengthTable<2> table;
+  explicit Walk(std::size_t n) : spline(splinepace::fit_cubic_spline<2>(random_walk(n), {})), table(spline) {}
+  Walk(const Walk&) = delete;
+  Walk& operator=(const Walk&) = delete;
+  /// `count` targets at constant speed over the whole path.
+  std::vector<double> uniform_targets(std::size_t count) const {
+    return splinepace::map_to_targets(splinepace::uniform_positions(count), table.path_length());
+  }
+};
 
 /// Reports `count` samples per iteration: items per second and ns per sample.
 inline void report_per_sample(benchmark::State& state, std::size_t count) {

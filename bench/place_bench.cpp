@@ -10,9 +10,8 @@
 #include "splinepace/rules.hpp"
 
 static void BM_PlaceUniformExact(benchmark::State& state) {
-  const auto pts = bench::random_walk(static_cast<std::size_t>(state.range(0)));
-  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
-  const splinepace::ArcLengthTable<2> table(spline);
+  const bench::Walk walk(static_cast<std::size_t>(state.range(0)));
+  const auto& table = walk.table;
   const auto count = static_cast<std::size_t>(state.range(1));
   const double length = table.path_length();
   for (auto _ : state) {
@@ -32,12 +31,10 @@ BENCHMARK(BM_PlaceUniformExact)
 
 // The exact method in batches (place_exact_sorted: per-panel seeds, independent samples).
 static void BM_PlaceUniformExactSorted(benchmark::State& state) {
-  const auto pts = bench::random_walk(static_cast<std::size_t>(state.range(0)));
-  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
-  const splinepace::ArcLengthTable<2> table(spline);
+  const bench::Walk walk(static_cast<std::size_t>(state.range(0)));
+  const auto& table = walk.table;
   const auto count = static_cast<std::size_t>(state.range(1));
-  std::vector<double> targets(count);
-  for (std::size_t k = 1; k <= count; ++k) targets[k - 1] = splinepace::uniform_target(k, count, table.path_length());
+  const std::vector<double> targets = walk.uniform_targets(count);
   std::vector<splinepace::Sample<2>> out(count);
   for (auto _ : state) {
     splinepace::place_exact_sorted<2>(table, targets, out);
@@ -54,9 +51,8 @@ BENCHMARK(BM_PlaceUniformExactSorted)
 
 // The fast method at 1e-6 of the ideal step: the build, then the placement.
 static void BM_PlaceUniformFast(benchmark::State& state) {
-  const auto pts = bench::random_walk(static_cast<std::size_t>(state.range(0)));
-  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
-  const splinepace::ArcLengthTable<2> table(spline);
+  const bench::Walk walk(static_cast<std::size_t>(state.range(0)));
+  const auto& table = walk.table;
   const auto count = static_cast<std::size_t>(state.range(1));
   const double length = table.path_length();
   const splinepace::FastInverse<2> inverse(table, 1e-6 * length / static_cast<double>(count - 1));
@@ -73,9 +69,8 @@ static void BM_PlaceUniformFast(benchmark::State& state) {
 BENCHMARK(BM_PlaceUniformFast)->Args({10000, 1000000})->Args({10000, 100000})->Unit(benchmark::kMillisecond);
 
 static void BM_FastBuild(benchmark::State& state) {
-  const auto pts = bench::random_walk(static_cast<std::size_t>(state.range(0)));
-  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
-  const splinepace::ArcLengthTable<2> table(spline);
+  const bench::Walk walk(static_cast<std::size_t>(state.range(0)));
+  const auto& table = walk.table;
   const double tol = 1e-6 * table.path_length() / 1e6;
   for (auto _ : state) {
     splinepace::FastInverse<2> inverse(table, tol);
@@ -89,14 +84,12 @@ BENCHMARK(BM_FastBuild)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 // The fast method's batch form: targets placed piece by piece into a reused buffer.
 static void BM_PlaceUniformFastBatch(benchmark::State& state) {
-  const auto pts = bench::random_walk(static_cast<std::size_t>(state.range(0)));
-  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
-  const splinepace::ArcLengthTable<2> table(spline);
+  const bench::Walk walk(static_cast<std::size_t>(state.range(0)));
+  const auto& table = walk.table;
   const auto count = static_cast<std::size_t>(state.range(1));
   const double length = table.path_length();
   const splinepace::FastInverse<2> inverse(table, 1e-6 * length / static_cast<double>(count - 1));
-  std::vector<double> targets(count);
-  for (std::size_t k = 1; k <= count; ++k) targets[k - 1] = splinepace::uniform_target(k, count, length);
+  const std::vector<double> targets = walk.uniform_targets(count);
   std::vector<splinepace::Sample<2>> out(count);
   for (auto _ : state) {
     inverse.place_sorted(targets, out);
@@ -109,12 +102,10 @@ BENCHMARK(BM_PlaceUniformFastBatch)->Args({10000, 1000000})->Unit(benchmark::kMi
 
 // The exact method on all cores: contiguous ranges, one march each.
 static void BM_PlaceUniformExactParallel(benchmark::State& state) {
-  const auto pts = bench::random_walk(10000);
-  const auto spline = splinepace::fit_cubic_spline<2>(pts, {});
-  const splinepace::ArcLengthTable<2> table(spline);
+  const bench::Walk walk(10000);
+  const auto& table = walk.table;
   const std::size_t count = 1000000;
-  std::vector<double> targets(count);
-  for (std::size_t k = 1; k <= count; ++k) targets[k - 1] = splinepace::uniform_target(k, count, table.path_length());
+  const std::vector<double> targets = walk.uniform_targets(count);
   std::vector<splinepace::Sample<2>> out(count);
   for (auto _ : state) {
     splinepace::place_exact_parallel<2>(table, targets, out, static_cast<unsigned>(state.range(0)));

@@ -307,10 +307,7 @@ void place_panel(const ArcLengthTable<D>& tab, std::size_t p, const double* targ
       r = step(t1, local[i] + gauss4_arc_length(seg, seed[i], t1) - u);
     }
     redo[i] = !r.ok;
-    const double t = r.t;
-    Vec<D> point;
-    for (int c = 0; c < D; ++c) point[c] = ((seg.a[3][c] * t + seg.a[2][c]) * t + seg.a[1][c]) * t + seg.a[0][c];
-    out[i] = {seg_index, t, knot + t, point, s_a + (u + r.residual), targets[i]};
+    out[i] = {seg_index, r.t, knot + r.t, seg.position(r.t), s_a + (u + r.residual), targets[i]};
   }
   // Squares out of range (coordinates beyond ~1e145): ExactPlacer, which then uses norm().
   if (!(lo_sq > 1e-290 && hi_sq < 1e290)) std::fill(redo, redo + count, true);

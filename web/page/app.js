@@ -414,7 +414,7 @@
       }
       lastDown = { index: i, time: event.timeStamp };
       state.selected = i;
-      drag = { index: i, moved: false };
+      drag = { index: i };
       $('drawing').setPointerCapture(event.pointerId);
       draw();
       event.preventDefault();
@@ -429,7 +429,6 @@
     const [x, y] = toData(px, py);
     const p = state.points[drag.index];
     p.x = x; p.y = y;
-    drag.moved = true;
     schedule();
   }
   function onPointerUp() { drag = null; }
