@@ -33,16 +33,6 @@ namespace {
 
 constexpr std::size_t kPoints = 10000;
 
-/// Worst |s(tau_k) - L_k| over the ideal step, s from splinepace's exact table.
-double step_error(const splinepace::ArcLengthTable<2>& table, const std::vector<double>& tau,
-                  const std::vector<double>& targets) {
-  const double step = table.path_length() / static_cast<double>(targets.size() - 1);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < tau.size(); ++k)
-    worst = std::max(worst, std::fabs(table.length_at(tau[k]) - targets[k]) / step);
-  return worst;
-}
-
 // ---- Boost.Math: gauss_kronrod table + newton_raphson_iterate -------------------------------
 
 struct BoostComposite {
@@ -95,7 +85,7 @@ void BM_BaselineBoost(benchmark::State& state) {
     benchmark::DoNotOptimize(tau.data());
   }
   bench::report_per_sample(state, count);
-  state.counters["step_error"] = step_error(walk.table, tau, targets);
+  state.counters["step_error"] = bench::step_error(walk.table, tau, targets);
 }
 BENCHMARK(BM_BaselineBoost)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
@@ -187,7 +177,7 @@ void BM_BaselineGsl(benchmark::State& state) {
     benchmark::DoNotOptimize(tau.data());
   }
   bench::report_per_sample(state, count);
-  state.counters["step_error"] = step_error(walk.table, tau, targets);
+  state.counters["step_error"] = bench::step_error(walk.table, tau, targets);
 }
 BENCHMARK(BM_BaselineGsl)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
@@ -208,7 +198,7 @@ void BM_SplinepaceWholeJob(benchmark::State& state) {
   const bench::Walk walk(kPoints);
   for (std::size_t k = 0; k < count; ++k) tau[k] = out[k].tau;
   bench::report_per_sample(state, count);
-  state.counters["step_error"] = step_error(walk.table, tau, targets);
+  state.counters["step_error"] = bench::step_error(walk.table, tau, targets);
 }
 BENCHMARK(BM_SplinepaceWholeJob)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 

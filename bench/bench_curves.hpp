@@ -3,6 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -42,6 +43,17 @@ struct Walk {
     return splinepace::map_to_targets(splinepace::uniform_positions(count), table.path_length());
   }
 };
+
+/// Worst |s(tau_k) - L_k| over the ideal step L/(M-1), s re-measured by the exact table at
+/// each sample's parameter (not taken from the placer).
+inline double step_error(const splinepace::ArcLengthTable<2>& table, const std::vector<double>& tau,
+                         const std::vector<double>& targets) {
+  const double step = table.path_length() / static_cast<double>(targets.size() - 1);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < tau.size(); ++k)
+    worst = std::max(worst, std::fabs(table.length_at(tau[k]) - targets[k]) / step);
+  return worst;
+}
 
 /// Reports `count` samples per iteration: items per second and ns per sample.
 inline void report_per_sample(benchmark::State& state, std::size_t count) {

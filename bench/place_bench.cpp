@@ -41,6 +41,9 @@ static void BM_PlaceUniformExactSorted(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
   }
   bench::report_per_sample(state, count);
+  std::vector<double> tau(count);
+  for (std::size_t k = 0; k < count; ++k) tau[k] = out[k].tau;
+  state.counters["step_error"] = bench::step_error(table, tau, targets);
   state.SetComplexityN(static_cast<int64_t>(count));
 }
 BENCHMARK(BM_PlaceUniformExactSorted)

@@ -231,38 +231,44 @@ void place_panel(const ArcLengthTable<D>& tab, std::size_t p, const double* targ
   };
   constexpr auto xi = GaussLegendre4::node;
   constexpr auto wt = GaussLegendre4::weight;
-  // Separate passes over the block, each with independent iterations, so that the processor
-  // overlaps many samples (one pass per sample would be one long chain of dependent steps).
-  std::array<double, max_panel_block> seed, local;
-  double prev = a;
+  // Separate passes over the block, each with independent iterations and no branches, so
+  // that they vectorize and the processor overlaps many samples (one pass per sample would
+  // be one long chain of dependent steps). Rare cases are flagged and redone after a pass.
+  // `knots[i + 1]` is sample i's seed, knots[0] the panel start.
+  alignas(64) std::array<double, max_panel_block + 1> knots;
+  alignas(64) std::array<double, max_panel_block> local, param, residual;
+  alignas(64) std::array<unsigned, max_panel_block> accepted;
+  knots[0] = a;
   for (std::size_t i = 0; i < count; ++i) {  // seeds
     const double x = (targets[i] - s_a) * inv_ell;
     const double y = x * (m0 + x * (q2h + x * (q3 + x * (q4 + x * q5))));
-    seed[i] = std::max(prev, std::min(a + width * y, b));
-    prev = seed[i];
+    knots[i + 1] = std::min(std::max(a + width * y, a), b);
   }
-  double lo_sq = 1.0, hi_sq = 1.0;
-  for (std::size_t i = 0; i < count; ++i) {  // the 4-point rule from the previous seed
-    const double t0 = i ? seed[i - 1] : a, t1 = seed[i];
-    if (t1 - t0 > 0.125 * width) {  // too long for the 4-point rule (few targets): the 8-point one
-      local[i] = gauss_arc_length(seg, t0, t1);
-      continue;
-    }
+  // The 4-point rule from the previous seed (a signed length where seeds are out of order).
+  // `out_of_range` collects squares that under- or overflow (coordinates beyond ~1e145),
+  // `too_long` intervals longer than 1/8 of the panel, where the 8-point rule is needed.
+  unsigned out_of_range = 0, too_long = 0;
+  const auto in_range = [](double sq) { return static_cast<unsigned>(sq > 1e-290) & static_cast<unsigned>(sq < 1e290); };
+  for (std::size_t i = 0; i < count; ++i) {
+    const double t0 = knots[i], t1 = knots[i + 1];
     const double half = 0.5 * (t1 - t0), mid = 0.5 * (t0 + t1);
     const double g0 = speed_sq(mid + half * xi[0]), g1 = speed_sq(mid + half * xi[1]);
     const double g2 = speed_sq(mid + half * xi[2]), g3 = speed_sq(mid + half * xi[3]);
-    lo_sq = std::fmin(lo_sq, std::fmin(std::fmin(g0, g1), std::fmin(g2, g3)));
-    hi_sq = std::fmax(hi_sq, std::fmax(std::fmax(g0, g1), std::fmax(g2, g3)));
+    out_of_range |= (in_range(g0) & in_range(g1) & in_range(g2) & in_range(g3)) ^ 1u;
+    too_long |= static_cast<unsigned>(std::fabs(t1 - t0) > 0.125 * width);
     local[i] = half * (wt[0] * (std::sqrt(g0) + std::sqrt(g3)) + wt[1] * (std::sqrt(g1) + std::sqrt(g2)));
   }
+  if (out_of_range) {  // ExactPlacer, which then uses norm()
+    std::fill(redo, redo + count, true);
+    return;
+  }
+  if (too_long)  // few targets in the panel
+    for (std::size_t i = 0; i < count; ++i)
+      if (std::fabs(knots[i + 1] - knots[i]) > 0.125 * width) local[i] = gauss_arc_length(seg, knots[i], knots[i + 1]);
   for (std::size_t i = 1; i < count; ++i) local[i] += local[i - 1];  // arc length from the panel start
   // One step from (t0, f0 = s(t0) - L): solves the fourth-order Taylor model of f by series
   // reversion; `ok` when the step is short and its predicted error below rounding.
-  struct Step {
-    double t, residual;
-    bool ok;
-  };
-  const auto step = [&](double t0, double f0) {
+  const auto step = [&](double t0, double f0, double& t, double& res) {
     // v and its derivatives from g = |P'|^2: g' = 2 P'.P'', g'' = 2 (|P''|^2 + P'.P'''),
     // g''' = 6 P''.P'''.
     double sq = 0.0, d12 = 0.0, d22 = 0.0, d13 = 0.0, d23 = 0.0;
@@ -274,8 +280,6 @@ void place_panel(const ArcLengthTable<D>& tab, std::size_t p, const double* targ
       d13 += d1 * q2[c];
       d23 += d2 * q2[c];
     }
-    lo_sq = std::fmin(lo_sq, sq);
-    hi_sq = std::fmax(hi_sq, sq);
     const double v = std::sqrt(sq), inv_v = 1.0 / v;
     const double v1 = d12 * inv_v;
     const double v2 = (d22 + d13 - v1 * v1) * inv_v;
@@ -293,24 +297,30 @@ void place_panel(const ArcLengthTable<D>& tab, std::size_t p, const double* targ
     // coefficients happen to vanish at t0 (P'' = 0 at a natural end) cannot pass a far seed
     // off as converged.
     const double next = std::fabs(c4 * z * z * z * z) * std::fabs(z) * (std::fabs(c2) + inv_width);
-    const double t = t0 + e;
-    const double residual = f0 + e * (v + e * (0.5 * v1 + e * (v2 * (1.0 / 6.0) + e * (v3 * (1.0 / 24.0)))));
-    return Step{t, residual, std::fabs(z) <= 1e-3 * width && next * inv_width <= floor && t >= a && t <= b};
+    t = t0 + e;
+    res = f0 + e * (v + e * (0.5 * v1 + e * (v2 * (1.0 / 6.0) + e * (v3 * (1.0 / 24.0)))));
+    return in_range(sq) & static_cast<unsigned>(std::fabs(z) <= 1e-3 * width) &
+           static_cast<unsigned>(next * inv_width <= floor) & static_cast<unsigned>(t >= a) &
+           static_cast<unsigned>(t <= b);
   };
-  for (std::size_t i = 0; i < count; ++i) {  // a step to the root, checked; a second if needed
-    const double u = targets[i] - s_a;
-    Step r = step(seed[i], local[i] - u);
-    if (!r.ok && r.t > a && r.t < b && std::fabs(r.t - seed[i]) <= 0.125 * width) {
+  unsigned all_accepted = 1;
+  for (std::size_t i = 0; i < count; ++i) {  // a step to the root, checked
+    accepted[i] = step(knots[i + 1], local[i] - (targets[i] - s_a), param[i], residual[i]);
+    all_accepted &= accepted[i];
+  }
+  if (!all_accepted)
+    for (std::size_t i = 0; i < count; ++i) {
+      const double t1 = param[i], seed = knots[i + 1];
+      if (accepted[i] || !(t1 > a && t1 < b && std::fabs(t1 - seed) <= 0.125 * width)) continue;
       // A seed too far for one step (a few per cent of them): the arc length at the first
       // step's result by a 4-point rule from the seed, then a step from there.
-      const double t1 = r.t;
-      r = step(t1, local[i] + gauss4_arc_length(seg, seed[i], t1) - u);
+      accepted[i] = step(t1, local[i] + gauss4_arc_length(seg, seed, t1) - (targets[i] - s_a), param[i], residual[i]);
     }
-    redo[i] = !r.ok;
-    out[i] = {seg_index, r.t, knot + r.t, seg.position(r.t), s_a + (u + r.residual), targets[i]};
+  for (std::size_t i = 0; i < count; ++i) {
+    const double t = param[i];
+    redo[i] = !accepted[i];
+    out[i] = {seg_index, t, knot + t, seg.position(t), s_a + ((targets[i] - s_a) + residual[i]), targets[i]};
   }
-  // Squares out of range (coordinates beyond ~1e145): ExactPlacer, which then uses norm().
-  if (!(lo_sq > 1e-290 && hi_sq < 1e290)) std::fill(redo, redo + count, true);
 }
 
 }  // namespace
