@@ -2,7 +2,7 @@
 # for the native build (CMakeLists.txt) and the WebAssembly build (web/CMakeLists.txt).
 set(SPLINEPACE_CORE_SOURCES
   src/arc_length.cpp src/cubic_spline.cpp src/curvature_rule.cpp src/easing.cpp src/fast_placement.cpp
-  src/implicit.cpp src/interpolants.cpp src/measures.cpp src/motion.cpp src/paper_method.cpp
+  src/implicit.cpp src/interpolants.cpp src/large_allocator.cpp src/measures.cpp src/motion.cpp src/paper_method.cpp
   src/path_integral.cpp src/placement.cpp src/rules.cpp)
 set(SPLINEPACE_IO_SOURCES
   io/src/csv.cpp io/src/numbers.cpp io/src/points.cpp io/src/samples.cpp io/src/svg_path.cpp
@@ -11,4 +11,5 @@ set(SPLINEPACE_EXPR_SOURCES expr/src/expression.cpp expr/src/speed_expression.cp
 # The command without main(): tools/cli/run.hpp runs one command line.
 set(SPLINEPACE_CLI_SOURCES
   tools/cli/run.cpp tools/cli/commands.cpp tools/cli/common.cpp tools/cli/sample.cpp tools/cli/plots.cpp
+  tools/cli/worker_pool.cpp
   tools/cli/figures.cpp)

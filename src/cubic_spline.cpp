@@ -12,9 +12,7 @@
 namespace splinepace {
 namespace {
 
-template <int D>
-double knot_interval(const Vec<D>& from, const Vec<D>& to, Parameterization p) {
-  const double chord = norm(to - from);
+double knot_interval(double chord, Parameterization p) {
   switch (p) {
     case Parameterization::chord: return chord;
     case Parameterization::centripetal: return std::sqrt(chord);
@@ -39,19 +37,19 @@ void check_finite(std::span<const Vec<D>> points) {
 /// The interior rows are the C2 conditions
 ///   h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = 6 (d_i - d_{i-1}),  d_i = chord_i / h_i.
 template <int D>
-std::vector<Vec<D>> open_moments(const std::vector<Vec<D>>& p, const std::vector<double>& h,
+LargeVector<Vec<D>> open_moments(const LargeVector<Vec<D>>& p, const LargeVector<double>& h,
                                  const FitOptions<D>& opt) {
   const std::size_t n = p.size();
   const std::size_t m = n - 1;  // segments
-  std::vector<Vec<D>> slope(m);
+  LargeVector<Vec<D>> slope(m);
   for (std::size_t i = 0; i < m; ++i) slope[i] = (p[i + 1] - p[i]) / h[i];
-  std::vector<Vec<D>> moments(n, Vec<D>{});
+  LargeVector<Vec<D>> moments(n, Vec<D>{});
   if (n == 2) {
     if (opt.end == EndCondition::clamped) {
       // Hermite cubic: the two end rows alone.
-      std::vector<double> sub{h[0]}, diag{2 * h[0], 2 * h[0]}, super{h[0]};
-      std::vector<Vec<D>> rhs{(slope[0] - *opt.start_tangent) * 6.0, (*opt.end_tangent - slope[0]) * 6.0};
-      detail::solve_tridiagonal(sub, diag, super, rhs);
+      LargeVector<double> sub{h[0]}, diag{2 * h[0], 2 * h[0]}, super{h[0]};
+      LargeVector<Vec<D>> rhs{(slope[0] - *opt.start_tangent) * 6.0, (*opt.end_tangent - slope[0]) * 6.0};
+      detail::solve_tridiagonal<Vec<D>>(sub, diag, super, rhs);
       return rhs;
     }
     return moments;  // natural and not-a-knot: the straight line
@@ -65,8 +63,8 @@ std::vector<Vec<D>> open_moments(const std::vector<Vec<D>>& p, const std::vector
   // Clamped solves for all n moments; natural and not-a-knot for the n-2 interior ones.
   const std::size_t first = clamped ? 0 : 1;
   const std::size_t size = clamped ? n : n - 2;
-  std::vector<double> sub(size - 1), diag(size), super(size - 1);
-  std::vector<Vec<D>> rhs(size);
+  LargeVector<double> sub(size - 1), diag(size), super(size - 1);
+  LargeVector<Vec<D>> rhs(size);
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const std::size_t r = i - first;
     diag[r] = 2.0 * (h[i - 1] + h[i]);
@@ -95,7 +93,7 @@ std::vector<Vec<D>> open_moments(const std::vector<Vec<D>>& p, const std::vector
     sub[size - 2] = c * c - e * e;
     rhs[size - 1] = rhs[size - 1] * c;
   }
-  detail::solve_tridiagonal(sub, diag, super, rhs);
+  detail::solve_tridiagonal<Vec<D>>(sub, diag, super, rhs);
   if (clamped) return rhs;
   for (std::size_t r = 0; r < size; ++r) moments[r + 1] = rhs[r];
   if (opt.end == EndCondition::not_a_knot) {
@@ -107,10 +105,10 @@ std::vector<Vec<D>> open_moments(const std::vector<Vec<D>>& p, const std::vector
 
 /// Moments of a closed curve: p holds the m distinct points and the seam p[m] = p[0].
 template <int D>
-std::vector<Vec<D>> periodic_moments(const std::vector<Vec<D>>& p, const std::vector<double>& h) {
+LargeVector<Vec<D>> periodic_moments(const LargeVector<Vec<D>>& p, const LargeVector<double>& h) {
   const std::size_t m = h.size();
-  std::vector<double> sub(m - 1), diag(m), super(m - 1);
-  std::vector<Vec<D>> rhs(m);
+  LargeVector<double> sub(m - 1), diag(m), super(m - 1);
+  LargeVector<Vec<D>> rhs(m);
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t prev = (i + m - 1) % m;
     const Vec<D> s_prev = (p[i] - p[prev == m - 1 ? m - 1 : prev]) / h[prev];
@@ -121,7 +119,7 @@ std::vector<Vec<D>> periodic_moments(const std::vector<Vec<D>>& p, const std::ve
     rhs[i] = (s_here - s_prev) * 6.0;
   }
   // Row 0 reaches M_{m-1} through h_{m-1}; row m-1 reaches M_0 through h_{m-1}.
-  detail::solve_cyclic_tridiagonal(sub, diag, super, h[m - 1], rhs);
+  detail::solve_cyclic_tridiagonal<Vec<D>>(sub, diag, super, h[m - 1], rhs);
   rhs.push_back(rhs[0]);
   return rhs;
 }
@@ -151,7 +149,7 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
 
   CubicSpline<D> s;
   s.options_ = opt;
-  std::vector<Vec<D>> p(input.begin(), input.end());
+  LargeVector<Vec<D>> p(input.begin(), input.end());
   double scale = 0.0;
   for (const auto& q : p) scale = std::max(scale, max_abs(q));
   // The arc length and curvature work with products of derivatives (|P'|^2, P'.P''), which
@@ -173,9 +171,9 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
   for (const auto& q : p) scale = std::max(scale, max_abs(q));
 
   const std::size_t m = p.size() - 1;
-  std::vector<double> h(m);
+  LargeVector<double> h(m);
   for (std::size_t i = 0; i < m; ++i) {
-    const double d = norm(p[i + 1] - p[i]);
+    const double d = norm(p[i + 1] - p[i]);  // the chord
     if (!(d > coincident)) {
       const std::size_t j = (periodic && i + 1 == m) ? 0 : i + 1;
       throw Error(ErrorCode::coincident_points,
@@ -183,13 +181,13 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
                       (d > 0 ? " to within rounding" : "") + "; consecutive points must differ",
                   j);
     }
-    h[i] = knot_interval(p[i], p[i + 1], opt.parameterization);
+    h[i] = knot_interval(d, opt.parameterization);
     if (!std::isfinite(h[i]) || !std::isfinite(d))
       throw Error(ErrorCode::non_finite_input, "the distance from " + point_name(i) + " to " +
                                                    point_name(i + 1) + " overflows a double", i);
   }
 
-  const std::vector<Vec<D>> mom = periodic ? periodic_moments(p, h) : open_moments(p, h, opt);
+  const LargeVector<Vec<D>> mom = periodic ? periodic_moments(p, h) : open_moments(p, h, opt);
 
   s.segments_.resize(m);
   s.knots_.resize(m + 1);
@@ -211,7 +209,7 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
     // At extreme magnitudes (chord length beyond about 1e150 or below 1e-150) a3 ~ scale/h^3
     // under- or overflows and the cubic no longer reaches P_{i+1}: refuse rather than return
     // a curve that misses its own data. Normal fits meet this to about 1e-15 of the scale.
-    if (!(norm(seg.position(h[i]) - p[i + 1]) <= 1e-9 * scale))
+    if (!(max_abs(seg.position(h[i]) - p[i + 1]) <= 1e-9 * scale))  // largest coordinate: no sqrt
       throw Error(ErrorCode::computation_failed,
                   "segment " + std::to_string(i + 1) +
                       " cannot be represented in double at this magnitude (its cubic coefficients under- or "
@@ -292,8 +290,8 @@ CubicSpline<D> piecewise_cubic(std::vector<Segment<D>> segments, std::vector<Vec
                   "segment " + std::to_string(i + 1) + " does not run from its start point to its end point");
     s.knots_[i + 1] = s.knots_[i] + seg.h;
   }
-  s.segments_ = std::move(segments);
-  s.points_ = std::move(points);
+  s.segments_.assign(segments.begin(), segments.end());
+  s.points_.assign(points.begin(), points.end());
   s.path_segments_ = s.segments_.size();
   s.closed_ = closed;
   s.scale_ = scale;

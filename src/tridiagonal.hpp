@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <cstddef>
-#include <vector>
+#include <span>
+
+#include "splinepace/large_allocator.hpp"
 
 #include "splinepace/error.hpp"
 
@@ -14,13 +16,13 @@ namespace splinepace::detail {
 /// (the LAPACK gtsv scheme: a row swap brings in a second superdiagonal), so it is stable
 /// for the not-a-knot rows, which are not diagonally dominant. O(n).
 ///   sub[i]  = A(i+1, i),  diag[i] = A(i, i),  super[i] = A(i, i+1)
-/// On return rhs holds the solution. RHS is any type with + - and scaling by double.
+/// On return rhs holds the solution and sub, diag, super are overwritten. RHS is any type
+/// with + - and scaling by double.
 template <class RHS>
-void solve_tridiagonal(std::vector<double> sub, std::vector<double> diag, std::vector<double> super,
-                       std::vector<RHS>& rhs) {
+void solve_tridiagonal(std::span<double> sub, std::span<double> diag, std::span<double> super, std::span<RHS> rhs) {
   const std::size_t n = diag.size();
   if (n == 0) return;
-  std::vector<double> super2(n, 0.0);
+  LargeVector<double> super2(n, 0.0);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     if (std::fabs(diag[i]) >= std::fabs(sub[i])) {
       if (diag[i] == 0.0) break;  // singular; reported below
@@ -58,18 +60,23 @@ void solve_tridiagonal(std::vector<double> sub, std::vector<double> diag, std::v
 /// Solves a cyclic tridiagonal system (corner entries A(0, n-1) = A(n-1, 0) = corner) by
 /// the Sherman–Morrison formula on two ordinary tridiagonal solves. Needs n >= 3.
 template <class RHS>
-void solve_cyclic_tridiagonal(const std::vector<double>& sub, std::vector<double> diag,
-                              const std::vector<double>& super, double corner, std::vector<RHS>& rhs) {
-  const std::size_t n = diag.size();
+void solve_cyclic_tridiagonal(std::span<const double> sub, std::span<const double> diag_in,
+                              std::span<const double> super, double corner, std::span<RHS> rhs) {
+  const std::size_t n = diag_in.size();
   // A = T + u v^T with u = (g, 0, .., 0, corner), v = (1, 0, .., 0, corner / g).
+  LargeVector<double> diag(diag_in.begin(), diag_in.end());
   const double g = -diag[0];
   diag[0] -= g;
   diag[n - 1] -= corner * corner / g;
-  std::vector<double> u(n, 0.0);
+  LargeVector<double> u(n, 0.0);
   u[0] = g;
   u[n - 1] = corner;
-  solve_tridiagonal(sub, diag, super, rhs);
-  solve_tridiagonal(sub, diag, super, u);
+  // Each solve overwrites the matrix: the second works on fresh copies.
+  LargeVector<double> s1(sub.begin(), sub.end()), d1(diag), p1(super.begin(), super.end());
+  solve_tridiagonal<RHS>(s1, d1, p1, rhs);
+  s1.assign(sub.begin(), sub.end());
+  p1.assign(super.begin(), super.end());
+  solve_tridiagonal<double>(s1, diag, p1, u);
   const double vz = u[0] + corner / g * u[n - 1];
   RHS vy = rhs[0] + rhs[n - 1] * (corner / g);
   const double denom = 1.0 + vz;

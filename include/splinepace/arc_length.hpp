@@ -128,11 +128,11 @@ class ArcLengthTable {
 
  private:
   const CubicSpline<D>* spline_;
-  std::vector<double> knot_length_;
-  std::vector<std::size_t> segment_panel_;  // first panel of each segment (+ sentinel)
-  std::vector<std::size_t> panel_seg_;
-  std::vector<double> panel_t_;
-  std::vector<double> panel_s_;
+  LargeVector<double> knot_length_;
+  LargeVector<std::size_t> segment_panel_;  // first panel of each segment (+ sentinel)
+  LargeVector<std::size_t> panel_seg_;
+  LargeVector<double> panel_t_;
+  LargeVector<double> panel_s_;
 };
 
 }  // namespace splinepace

@@ -20,6 +20,7 @@
 #include <span>
 #include <vector>
 
+#include "splinepace/large_allocator.hpp"
 #include "splinepace/vec.hpp"
 
 namespace splinepace {
@@ -119,9 +120,9 @@ class CubicSpline {
   template <int E>
   friend CubicSpline<E> with_run_out(CubicSpline<E>, ExtraPoint);
 
-  std::vector<Segment<D>> segments_;
-  std::vector<Vec<D>> points_;
-  std::vector<double> knots_;
+  LargeVector<Segment<D>> segments_;
+  LargeVector<Vec<D>> points_;
+  LargeVector<double> knots_;
   std::size_t path_segments_ = 0;
   bool closed_ = false;
   double scale_ = 0.0;

@@ -64,9 +64,9 @@ class FastInverse {
   double tolerance_;
   double bound_ = 0.0;
   double end_ = 0.0;
-  std::vector<double> start_, mid_, inv_half_;
-  std::vector<std::size_t> segment_;
-  std::vector<std::array<double, 8>> coeff_;
+  LargeVector<double> start_, mid_, inv_half_;
+  LargeVector<std::size_t> segment_;
+  LargeVector<std::array<double, 8>> coeff_;
 };
 
 /// Places targets with a FastInverse, marching through its pieces; s in the result is the

@@ -36,7 +36,10 @@ SampleWriter<D>::SampleWriter(OutputFile& out, OutputFormat format, SampleColumn
   buffer_.reserve(kChunk + 4096);
   const std::vector<std::string> names = column_names<D>(columns);
   if (format_ == OutputFormat::csv) {
-    for (std::size_t i = 0; i < names.size(); ++i) buffer_ += (i ? "," : "") + names[i];
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (i) buffer_ += ',';
+      buffer_ += std::string_view(names[i]);
+    }
     buffer_ += '\n';
   } else {
     buffer_ += "{\"samples\": [\n";
@@ -46,6 +49,19 @@ SampleWriter<D>::SampleWriter(OutputFile& out, OutputFormat format, SampleColumn
 
 template <int D>
 void SampleWriter<D>::write(std::size_t k, const Sample<D>& s, const SampleExtras<D>& x) {
+  format(buffer_, k, s, x);
+  flush_if_full();
+}
+
+template <int D>
+void SampleWriter<D>::write_formatted(std::string_view rows) {
+  if (!buffer_.empty()) out_.write(buffer_);  // what came before, then the rows without a copy
+  buffer_.clear();
+  out_.write(rows);
+}
+
+template <int D>
+void SampleWriter<D>::format(TextBuffer& buffer, std::size_t k, const Sample<D>& s, const SampleExtras<D>& x) const {
   // The row's values in column order; the integer columns (k, segment, lap) are marked.
   std::array<double, 17> v;
   std::array<bool, 17> whole{};
@@ -73,20 +89,18 @@ void SampleWriter<D>::write(std::size_t k, const Sample<D>& s, const SampleExtra
       throw Error(ErrorCode::computation_failed, "sample " + std::to_string(k) + ": " +
                                                      names_[i].substr(names_[i].find('"') + 1, names_[i].rfind('"') - names_[i].find('"') - 1) +
                                                      " is not finite");
-  if (format_ == OutputFormat::json) buffer_ += first_ ? "  " : ",\n  ";
+  if (format_ == OutputFormat::json) buffer += k == 1 ? "  " : ",\n  ";
   for (std::size_t i = 0; i < n; ++i) {
     if (format_ == OutputFormat::csv) {
-      if (i) buffer_ += ',';
+      if (i) buffer += ',';
     } else {
-      buffer_ += names_[i];
+      buffer += std::string_view(names_[i]);
     }
-    if (whole[i] && v[i] < 0.0) buffer_ += '-', append_number(buffer_, static_cast<std::size_t>(-v[i]));
-    else if (whole[i]) append_number(buffer_, static_cast<std::size_t>(v[i]));
-    else append_number(buffer_, v[i]);
+    if (whole[i] && v[i] < 0.0) buffer += '-', append_number(buffer, static_cast<std::size_t>(-v[i]));
+    else if (whole[i]) append_number(buffer, static_cast<std::size_t>(v[i]));
+    else append_number(buffer, v[i]);
   }
-  buffer_ += format_ == OutputFormat::csv ? "\n" : "}";
-  first_ = false;
-  flush_if_full();
+  buffer += format_ == OutputFormat::csv ? "\n" : "}";
 }
 
 template <int D>

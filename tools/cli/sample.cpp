@@ -1,6 +1,10 @@
 #include "sample.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <future>
+#include <span>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -8,6 +12,7 @@
 #include <thread>
 
 #include "plots.hpp"
+#include "worker_pool.hpp"
 #include "splinepace/expr/speed_expression.hpp"
 #include "splinepace/io/numbers.hpp"
 #include "splinepace/io/text.hpp"
@@ -262,28 +267,66 @@ void write_plots(const SampleArgs& a, const RulePlan& plan, const CubicSpline<2>
   }
 }
 
-template <int D, class Produce, class Summary>
-int emit_samples(const SampleArgs& a, std::size_t count, io::SampleColumns columns, Produce produce, Summary summary,
-                 std::vector<Sample<D>>* keep) {
-  Sample<D> s;
-  io::SampleExtras<D> x;
-  if (a.summary_only) {
-    for (std::size_t k = 1; k <= count; ++k) {
-      produce(k, s, x);
-      if (keep) keep->push_back(s);
+/// Samples per chunk: the workers place and format a chunk, then it is written in order, so
+/// memory stays bounded (a few hundred bytes per sample of one chunk) for any count.
+constexpr std::size_t chunk_samples = std::size_t{1} << 15;
+
+/// Makes the samples chunk by chunk on `pool` and writes them in order, or with
+/// --summary-only does the same work and prints only the summary. `fill(part, first, n,
+/// samples, extras)` makes samples [first, first + n) (0-based) on worker `part` and returns
+/// their largest |s - L|; it runs on disjoint ranges from several threads at once. `summary(max_error)` is the JSON
+/// summary. A worker's error stops the run before anything more is written (the output
+/// file is only renamed into place at the end).
+template <int D, class Fill, class Summary>
+int emit_samples(const SampleArgs& a, std::size_t count, io::SampleColumns columns, WorkerPool& pool, Fill fill,
+                 Summary summary, std::vector<Sample<D>>* keep) {
+  std::optional<io::OutputFile> out;
+  std::optional<io::SampleWriter<D>> writer;
+  if (!a.summary_only) {
+    out.emplace(a.out);
+    writer.emplace(*out, output_format(a.out, a.format), columns);
+  }
+  const unsigned parts = pool.size();
+  LargeVector<Sample<D>> samples(std::min(count, chunk_samples));
+  LargeVector<io::SampleExtras<D>> extras(samples.size());
+  struct alignas(64) Rows {  // one cache line each: every append writes the string's size
+    io::TextBuffer text;
+  };
+  // Two sets of rows: with more than one worker, chunk c - 1 is written (a copy into the
+  // kernel, as costly as formatting) on its own thread while the workers make chunk c.
+  std::array<std::vector<Rows>, 2> rows{std::vector<Rows>(parts), std::vector<Rows>(parts)};
+  std::future<void> writing;
+  const auto write_rows = [&writer](const std::vector<Rows>& r) {
+    for (const Rows& part : r) writer->write_formatted(part.text);
+  };
+  std::vector<double> worst(parts, 0.0);
+  for (std::size_t first = 0, c = 0; first < count; first += chunk_samples, ++c) {
+    const std::size_t n = std::min(chunk_samples, count - first);
+    std::vector<Rows>& made = rows[c % 2];
+    pool.run([&](unsigned part) {
+      const std::size_t begin = n * part / parts, end = n * (part + 1) / parts;
+      io::TextBuffer& text = made[part].text;
+      text.clear();
+      if (begin == end) return;
+      worst[part] = std::max(worst[part], fill(part, first + begin, end - begin, &samples[begin], &extras[begin]));
+      if (writer)
+        for (std::size_t i = begin; i < end; ++i) writer->format(text, first + i + 1, samples[i], extras[i]);
+    });
+    if (writer) {
+      if (writing.valid()) writing.get();  // in order; rethrows a write error
+      if (parts > 1) writing = std::async(std::launch::async, write_rows, std::cref(made));
+      else write_rows(made);
     }
-    std::cout << summary().dump(2) << "\n";
+    if (keep) keep->insert(keep->end(), samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+  if (writing.valid()) writing.get();
+  const double max_error = *std::max_element(worst.begin(), worst.end());
+  if (!writer) {
+    std::cout << summary(max_error).dump(2) << "\n";
     return 0;
   }
-  io::OutputFile out(a.out);
-  io::SampleWriter<D> writer(out, output_format(a.out, a.format), columns);
-  for (std::size_t k = 1; k <= count; ++k) {
-    produce(k, s, x);
-    writer.write(k, s, x);
-    if (keep) keep->push_back(s);
-  }
-  writer.finish(summary());
-  out.commit();
+  writer->finish(summary(max_error));
+  out->commit();
   return 0;
 }
 
@@ -332,42 +375,11 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
     inverse.emplace(table, a.tolerance * step);
     t_fast_build = ms_since(tb);
   }
-  std::optional<FastPlacer<D>> fast_placer;
-  if (inverse) fast_placer.emplace(*inverse);
-  // The exact method places chunks of targets on --threads workers (contiguous ranges, one
-  // march each) and streams them out in order.
-  constexpr std::size_t chunk_size = std::size_t{1} << 14;
-  std::vector<Sample<D>> chunk;
-  std::vector<Placement> chunk_at;  // where each sample of the chunk goes (kept for laps)
-  std::vector<double> chunk_targets;
-  std::size_t chunk_begin = 0;
-  const auto place_chunk = [&](std::size_t first) {
-    const std::size_t n = std::min(count - first, chunk_size);
-    chunk_at.resize(n);
-    chunk_targets.resize(n);
-    for (std::size_t j = 0; j < n; ++j) {
-      chunk_at[j] = locate_target(fraction(first + j), first + j, count, plan.laps, length, spline.closed());
-      chunk_targets[j] = chunk_at[j].within;
-    }
-    chunk.resize(n);
-    place_exact_parallel<D>(table, chunk_targets, chunk, a.threads);
-    chunk_begin = first;
-  };
-  double max_abs_error = 0.0;
-  auto produce = [&](std::size_t k, Sample<D>& s, io::SampleExtras<D>& x) {
-    Placement p;
-    if (fast) {
-      p = locate_target(fraction(k - 1), k - 1, count, plan.laps, length, spline.closed());
-      s = fast_placer->place(p.within);
-      s.s = table.length_at(SegmentParam{s.segment, s.t});
-    } else {
-      if (chunk.empty() || k - 1 < chunk_begin || k - 1 >= chunk_begin + chunk.size()) place_chunk(k - 1);
-      p = chunk_at[k - 1 - chunk_begin];
-      s = chunk[k - 1 - chunk_begin];
-    }
-    max_abs_error = std::max(max_abs_error, std::fabs(s.s - s.target));
+  // The extras of sample k (1-based) at `p`; laps and a start before P_1 shift s and L to
+  // the distance travelled.
+  const auto add_extras = [&](std::size_t k, const Placement& p, Sample<D>& s, io::SampleExtras<D>& x) {
     x.lap = p.lap;
-    if (p.travelled != p.within) {  // distances travelled, cumulative over laps (or before the start)
+    if (p.travelled != p.within) {
       s.s += p.travelled - p.within;
       s.target = p.travelled;
     }
@@ -385,7 +397,48 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
     }
     x.velocity = unit_tangent(spline, s) * x.speed;
   };
-  auto summary = [&] {
+  // Each worker places a range of a chunk on its own: locates the targets, places them in
+  // one batch when they do not decrease (one at a time otherwise), then adds the extras.
+  WorkerPool pool(a.threads == 0 ? std::thread::hardware_concurrency() : a.threads);
+  struct Scratch {  // per worker, reused from chunk to chunk (fresh pages cost more than the work)
+    LargeVector<Placement> at;
+    LargeVector<double> targets;
+  };
+  std::vector<Scratch> scratch(pool.size());
+  const auto fill = [&](unsigned part, std::size_t first, std::size_t n, Sample<D>* s, io::SampleExtras<D>* x) {
+    LargeVector<Placement>& at = scratch[part].at;
+    LargeVector<double>& targets = scratch[part].targets;
+    at.resize(n);
+    targets.resize(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      at[j] = locate_target(fraction(first + j), first + j, count, plan.laps, length, spline.closed());
+      targets[j] = at[j].within;
+    }
+    const std::span<Sample<D>> out(s, n);
+    const bool sorted = std::is_sorted(targets.begin(), targets.end());
+    if (fast) {
+      if (sorted) {
+        inverse->place_sorted(targets, out);
+      } else {
+        FastPlacer<D> placer(*inverse);
+        for (std::size_t j = 0; j < n; ++j) s[j] = placer.place(targets[j]);
+      }
+      // The fast method's s is the target; the summary reports the error measured exactly.
+      for (std::size_t j = 0; j < n; ++j) s[j].s = table.length_at(SegmentParam{s[j].segment, s[j].t});
+    } else if (sorted) {
+      place_exact_sorted<D>(table, targets, out);
+    } else {
+      ExactPlacer<D> placer(table);
+      for (std::size_t j = 0; j < n; ++j) s[j] = placer.place(targets[j]);
+    }
+    double worst = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      worst = std::max(worst, std::fabs(s[j].s - s[j].target));
+      add_extras(first + j + 1, at[j], s[j], x[j]);
+    }
+    return worst;
+  };
+  auto summary = [&](double max_abs_error) {
     nlohmann::json j = spline_summary(data, sa, spline);
     j["rule"] = rule_summary(a, plan);
     j["method"] = a.method;
@@ -397,7 +450,7 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
                    {"build_ms", t_fast_build}};
     j["count"] = count;
     j["length"] = length;
-    if (!fast) j["threads"] = a.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : a.threads;
+    j["threads"] = pool.size();
     if (plan.laps > 1) j["laps"] = plan.laps;
     j["time"] = time_summary(plan, a.rule);
     j["max_abs_s_error"] = max_abs_error;
@@ -411,7 +464,7 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
   };
   const bool plots = !a.svg.empty() || !a.animate.empty();
   std::vector<Sample<D>> kept;
-  const int status = emit_samples<D>(a, count, {plan.laps > 1, plan.duration.has_value()}, produce, summary,
+  const int status = emit_samples<D>(a, count, {plan.laps > 1, plan.duration.has_value()}, pool, fill, summary,
                                      plots ? &kept : nullptr);
   if constexpr (D == 2)
     if (plots) write_plots(a, plan, spline, kept);
@@ -480,15 +533,20 @@ int run_paper(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
                   {"on_data_point", res.stats.on_data_point}}}};
   j["timings_ms"] = {{"read", t_read}, {"fit", t_fit}, {"place", t_place}};
   const double dt = plan.duration ? *plan.duration / static_cast<double>(count - 1) : 1.0;
-  auto produce = [&](std::size_t k, Sample<2>& s, io::SampleExtras<2>& x) {
-    s = res.samples[k - 1];
-    if (!plan.duration) return;
-    x.time = *plan.duration * (static_cast<double>(k - 1) / static_cast<double>(count - 1));
-    std::tie(x.speed, x.accel) = differenced([&](std::size_t i) { return res.samples[i].s; }, k - 1, count, dt);
-    x.velocity = unit_tangent(spline, s) * x.speed;
+  const auto fill = [&](unsigned, std::size_t first, std::size_t n, Sample<2>* s, io::SampleExtras<2>* x) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = first + i;  // 0-based
+      s[i] = res.samples[k];
+      if (!plan.duration) continue;
+      x[i].time = *plan.duration * (static_cast<double>(k) / static_cast<double>(count - 1));
+      std::tie(x[i].speed, x[i].accel) = differenced([&](std::size_t q) { return res.samples[q].s; }, k, count, dt);
+      x[i].velocity = unit_tangent(spline, s[i]) * x[i].speed;
+    }
+    return 0.0;
   };
-  const int status =
-      emit_samples<2>(a, count, {false, plan.duration.has_value()}, produce, [&] { return j; }, nullptr);
+  WorkerPool pool(a.threads == 0 ? std::thread::hardware_concurrency() : a.threads);  // formats the rows
+  const int status = emit_samples<2>(a, count, {false, plan.duration.has_value()}, pool, fill,
+                                     [&](double) { return j; }, nullptr);
   write_plots(a, plan, spline, res.samples);
   return status;
 }
@@ -532,7 +590,7 @@ void add_sample_options(CLI::App& cmd, SampleArgs& a) {
                  "realization: exact (to rounding, default), paper (the paper's sample method 2, 2D) or fast "
                  "(a polynomial inverse with a certified bound, --tolerance)")
       ->check(CLI::IsMember({"exact", "paper", "fast"}));
-  cmd.add_option("--threads", a.threads, "exact: worker threads (default 0: one per core)")
+  cmd.add_option("--threads", a.threads, "worker threads that place and format the samples (default 0: one per core)")
       ->check(CLI::Range(0u, 256u));
   cmd.add_option("--tolerance", a.tolerance,
                  "fast: the certified bound on |s - L| as a fraction of the ideal step L/(M-1) (default 1e-6)")

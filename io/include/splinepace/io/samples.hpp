@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -43,6 +44,12 @@ class SampleWriter {
   /// Appends sample k (1-based); `extras` fills the optional columns.
   /// @throws splinepace::Error (computation_failed) if a value is not finite: never NaN out.
   void write(std::size_t k, const Sample<D>& sample, const SampleExtras<D>& extras = {});
+  /// Appends row k's text to `buffer` without writing it (k = 1 is the first row). Const:
+  /// threads may format disjoint rows at once, then hand them to write_formatted in order.
+  /// @throws splinepace::Error (computation_failed) if a value is not finite.
+  void format(TextBuffer& buffer, std::size_t k, const Sample<D>& sample, const SampleExtras<D>& extras = {}) const;
+  /// Appends rows made by format(), in order.
+  void write_formatted(std::string_view rows);
   /// Flushes; JSON output gets the summary object and is closed.
   void finish(const nlohmann::json& summary);
 
@@ -52,8 +59,7 @@ class SampleWriter {
   OutputFormat format_;
   SampleColumns columns_;
   std::vector<std::string> names_;  // column names, as JSON keys with their quotes and ": "
-  std::string buffer_;
-  bool first_ = true;
+  TextBuffer buffer_;
 };
 
 }  // namespace splinepace::io

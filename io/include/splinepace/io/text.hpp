@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "splinepace/large_allocator.hpp"
+
 namespace splinepace::io {
 
 /// The name used in messages for a path: "<stdin>" for "-".
@@ -43,6 +45,11 @@ bool same_file(const std::string& a, const std::string& b);
 /// Shortest decimal text that reads back as the same double (std::to_chars), appended.
 void append_number(std::string& out, double value);
 void append_number(std::string& out, std::size_t value);
+
+/// Text in memory that can be large (rows of samples), backed by huge pages.
+using TextBuffer = std::basic_string<char, std::char_traits<char>, LargeAllocator<char>>;
+void append_number(TextBuffer& out, double value);
+void append_number(TextBuffer& out, std::size_t value);
 
 /// A value quoted for an error message: at most 40 characters, non-printables as '?'.
 std::string quote_value(std::string_view text);

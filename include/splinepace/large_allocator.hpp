@@ -1,0 +1,50 @@
+// Memory for large arrays. Allocations of 256 KiB or more take whole 2 MiB blocks, aligned,
+// and on Linux are marked for transparent huge pages (madvise MADV_HUGEPAGE), which the
+// kernel then backs with 2 MiB pages where it can (so an array of 256 KiB may hold 2 MiB). Why: the first touch of a fresh 4 KiB page costs the kernel
+// several microseconds on a virtual machine (about 9 us measured on the benchmark machine:
+// 40 ns per 16-byte value written), more than the computation of the value; one 2 MiB page
+// costs about as much as 30 small ones, so a fresh array is filled at about 1 ns per 16
+// bytes. Smaller allocations, and systems without madvise, use plain operator new.
+//
+// The library keeps its own large arrays (spline segments, arc-length panels, fast-method
+// pieces) in LargeVector; a caller who keeps millions of samples in memory can do the same
+// (std::span arguments accept it).
+#pragma once
+
+#include <cstddef>
+#include <new>
+#include <vector>
+
+namespace splinepace {
+
+namespace detail {
+/// At least `bytes` bytes aligned for any scalar; huge-page backed from large_threshold up.
+/// @throws std::bad_alloc
+void* large_allocate(std::size_t bytes);
+/// Frees what large_allocate(bytes) returned (the same `bytes`).
+void large_deallocate(void* p, std::size_t bytes) noexcept;
+inline constexpr std::size_t large_threshold = std::size_t{256} << 10;
+inline constexpr std::size_t huge_page = std::size_t{2} << 20;
+}  // namespace detail
+
+template <class T>
+struct LargeAllocator {
+  using value_type = T;
+  LargeAllocator() = default;
+  template <class U>
+  LargeAllocator(const LargeAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_alloc();
+    return static_cast<T*>(detail::large_allocate(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) noexcept { detail::large_deallocate(p, n * sizeof(T)); }
+  template <class U>
+  bool operator==(const LargeAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+
+template <class T>
+using LargeVector = std::vector<T, LargeAllocator<T>>;
+
+}  // namespace splinepace
