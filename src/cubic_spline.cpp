@@ -173,7 +173,7 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
   const std::size_t m = p.size() - 1;
   LargeVector<double> h(m);
   for (std::size_t i = 0; i < m; ++i) {
-    const double d = norm(p[i + 1] - p[i]);  // the chord
+    const double d = fast_norm(p[i + 1] - p[i]);  // the chord
     if (!(d > coincident)) {
       const std::size_t j = (periodic && i + 1 == m) ? 0 : i + 1;
       throw Error(ErrorCode::coincident_points,
@@ -198,9 +198,10 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
     Segment<D>& seg = s.segments_[i];
     seg.h = h[i];
     seg.a[0] = p[i];
-    seg.a[1] = (p[i + 1] - p[i]) / h[i] - (mom[i] * 2.0 + mom[i + 1]) * (h[i] / 6.0);
+    const double inv_h = 1.0 / h[i];  // one division per segment
+    seg.a[1] = (p[i + 1] - p[i]) * inv_h - (mom[i] * 2.0 + mom[i + 1]) * (h[i] / 6.0);
     seg.a[2] = mom[i] * 0.5;
-    seg.a[3] = (mom[i + 1] - mom[i]) / (6.0 * h[i]);
+    seg.a[3] = (mom[i + 1] - mom[i]) * (inv_h / 6.0);
     for (const auto& c : seg.a)
       if (!all_finite(c))
         throw Error(ErrorCode::computation_failed,

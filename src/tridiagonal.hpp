@@ -22,16 +22,19 @@ template <class RHS>
 void solve_tridiagonal(std::span<double> sub, std::span<double> diag, std::span<double> super, std::span<RHS> rhs) {
   const std::size_t n = diag.size();
   if (n == 0) return;
-  LargeVector<double> super2(n, 0.0);
+  // The second superdiagonal appears only with a row swap (never for the diagonally dominant
+  // natural and clamped systems): allocated at the first one. A step without a swap at row i
+  // would read super2[i], which only a swap at row i sets, so it is left out there.
+  LargeVector<double> super2;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     if (std::fabs(diag[i]) >= std::fabs(sub[i])) {
       if (diag[i] == 0.0) break;  // singular; reported below
       const double f = sub[i] / diag[i];
       diag[i + 1] -= f * super[i];
-      if (i + 2 < n) super[i + 1] -= f * super2[i];
       rhs[i + 1] = rhs[i + 1] - rhs[i] * f;
     } else {
       // Swap rows i and i+1, then eliminate.
+      if (super2.empty()) super2.assign(n, 0.0);
       const double f = diag[i] / sub[i];
       const double d_next = diag[i + 1];
       const double s_next = i + 2 < n ? super[i + 1] : 0.0;
@@ -52,7 +55,7 @@ void solve_tridiagonal(std::span<double> sub, std::span<double> diag, std::span<
       throw Error(ErrorCode::computation_failed, "the spline system is singular");
     RHS v = rhs[k];
     if (k + 1 < n) v = v - rhs[k + 1] * super[k];
-    if (k + 2 < n) v = v - rhs[k + 2] * super2[k];
+    if (k + 2 < n && !super2.empty()) v = v - rhs[k + 2] * super2[k];
     rhs[k] = v * (1.0 / diag[k]);
   }
 }

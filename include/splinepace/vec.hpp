@@ -2,6 +2,7 @@
 // spline code needs (sum, difference, scaling, dot product, Euclidean norm).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -71,7 +72,8 @@ inline double fast_norm(const Vec<D>& a) {
 template <int D>
 double max_abs(const Vec<D>& a) {
   double m = 0.0;
-  for (std::size_t i = 0; i < D; ++i) m = std::fmax(m, std::fabs(a[i]));
+  // std::max, not std::fmax (a library call): the same for a NaN coordinate, which is skipped.
+  for (std::size_t i = 0; i < D; ++i) m = std::max(m, std::fabs(a[i]));
   return m;
 }
 

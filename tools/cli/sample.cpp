@@ -269,7 +269,7 @@ void write_plots(const SampleArgs& a, const RulePlan& plan, const CubicSpline<2>
 
 /// Samples per chunk: the workers place and format a chunk, then it is written in order, so
 /// memory stays bounded (a few hundred bytes per sample of one chunk) for any count.
-constexpr std::size_t chunk_samples = std::size_t{1} << 15;
+constexpr std::size_t chunk_samples = std::size_t{1} << 16;
 
 /// Makes the samples chunk by chunk on `pool` and writes them in order, or with
 /// --summary-only does the same work and prints only the summary. `fill(part, first, n,
