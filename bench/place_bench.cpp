@@ -100,6 +100,11 @@ static void BM_PlaceUniformFastBatch(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   bench::report_per_sample(state, count);
+  std::vector<double> tau(count);
+  for (std::size_t k = 0; k < count; ++k) tau[k] = out[k].tau;
+  state.counters["step_error"] = bench::step_error(table, tau, targets);  // measured, not the bound
+  state.counters["bound_over_step"] = inverse.error_bound() / (length / static_cast<double>(count - 1));
+  state.counters["pieces"] = static_cast<double>(inverse.piece_count());
 }
 BENCHMARK(BM_PlaceUniformFastBatch)->Args({10000, 1000000})->Unit(benchmark::kMillisecond);
 

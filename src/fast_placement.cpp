@@ -11,63 +11,122 @@
 namespace splinepace {
 namespace {
 
-constexpr int kNodes = 8;
+constexpr std::size_t kNodes = fast_inverse_terms;
 
-/// Chebyshev points of the first kind on [-1, 1], descending.
-const std::array<double, kNodes>& cheb_nodes() {
-  static const std::array<double, kNodes> u = [] {
-    std::array<double, kNodes> x{};
-    for (int j = 0; j < kNodes; ++j) x[static_cast<std::size_t>(j)] = std::cos(M_PI * (j + 0.5) / kNodes);
-    return x;
+/// Chebyshev–Lobatto points cos(pi j / (n - 1)) on [-1, 1], ascending (the ends included).
+const std::array<double, kNodes>& lobatto() {
+  static const std::array<double, kNodes> x = [] {
+    std::array<double, kNodes> u{};
+    for (std::size_t j = 0; j < kNodes; ++j)
+      u[j] = -std::cos(M_PI * static_cast<double>(j) / static_cast<double>(kNodes - 1));
+    u[0] = -1.0, u[kNodes - 1] = 1.0;
+    return u;
   }();
-  return u;
+  return x;
 }
 
-/// cos(pi k (j + 1/2) / 8): the discrete cosine transform from node values to coefficients.
-const std::array<std::array<double, kNodes>, kNodes>& dct() {
-  static const auto C = [] {
-    std::array<std::array<double, kNodes>, kNodes> c{};
-    for (std::size_t k = 0; k < kNodes; ++k)
-      for (std::size_t j = 0; j < kNodes; ++j)
-        c[k][j] = std::cos(M_PI * static_cast<double>(k) * (static_cast<double>(j) + 0.5) / kNodes);
-    return c;
-  }();
-  return C;
-}
+/// One piece on trial: t at the nodes, their exact arc lengths, the interpolant and its
+/// measured error.
+struct Trial {
+  std::array<double, kNodes> t, s, coeff;
+  double mid, inv_half, error;
+};
 
-/// Power-basis coefficients of T_0..T_7.
-const std::array<std::array<double, kNodes>, kNodes>& cheb_power() {
-  static const auto T = [] {
-    std::array<std::array<double, kNodes>, kNodes> t{};
-    t[0][0] = 1;
-    t[1][1] = 1;
-    for (std::size_t k = 1; k + 1 < kNodes; ++k)
-      for (std::size_t i = 0; i < kNodes; ++i)
-        t[k + 1][i] = (i > 0 ? 2.0 * t[k][i - 1] : 0.0) - t[k - 1][i];
-    return t;
-  }();
-  return T;
-}
-
-/// t in [t0, t1] with s0 + (arc length from t0 to t) = s: Newton on the 8-point rule,
-/// safeguarded by bisection.
-template <int D>
-double invert(const Segment<D>& seg, double t0, double t1, double s0, double s1, double s) {
-  double lo = t0, hi = t1;
-  double t = t0 + (t1 - t0) * std::clamp((s - s0) / (s1 - s0), 0.0, 1.0);
-  for (int it = 0; it < 60; ++it) {
-    const double f = s0 + gauss_arc_length(seg, t0, t) - s;
-    // Rounding of s itself: nothing below it can be resolved.
-    if (std::fabs(f) <= 2.0 * DBL_EPSILON * std::max(std::fabs(s), std::fabs(s1 - s0))) break;
-    (f > 0.0 ? hi : lo) = t;
-    const double v = fast_norm(seg.first_derivative(t));
-    double next = v > 0.0 ? t - f / v : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const bool done = std::fabs(next - t) <= 4.0 * DBL_EPSILON * std::max(std::fabs(t), t1 - t0);
-    t = next;
-    if (done) break;
+/// Monomial coefficients in u of the polynomial through (u[j], y[j]) (Björck–Pereyra:
+/// Newton's divided differences, then the Newton form expanded; O(n^2), accurate for
+/// ordered points).
+std::array<double, kNodes> interpolate(const std::array<double, kNodes>& u, std::array<double, kNodes> c) {
+  // Each level reads the previous level only (through a copy), so its loop vectorizes.
+  std::array<double, kNodes> prev;
+  for (std::size_t k = 1; k < kNodes; ++k) {
+    prev = c;
+    for (std::size_t j = k; j < kNodes; ++j) c[j] = (prev[j] - prev[j - 1]) / (u[j] - u[j - k]);
   }
-  return t;
+  for (std::size_t k = kNodes - 1; k-- > 0;) {
+    prev = c;
+    for (std::size_t j = k; j + 1 < kNodes; ++j) c[j] = prev[j] - u[k] * prev[j + 1];
+  }
+  return c;
+}
+
+double horner(const std::array<double, kNodes>& c, double u) {
+  double r = c[kNodes - 1];
+  for (std::size_t i = kNodes - 1; i-- > 0;) r = r * u + c[i];
+  return r;
+}
+
+/// Builds the interpolant of t(s) on [t0, t1] of `seg` (s0 = s(t0), exact) and measures it.
+/// Nodes: Chebyshev–Lobatto points in t, so no inversion is needed; their arc lengths are
+/// running sums of 4-point rules between neighbours (each gap is at most 0.1 of the piece,
+/// and a piece lies in one panel, where that rule is accurate, see arc_length.hpp). The
+/// images in s of Chebyshev points in t are themselves close to Chebyshev points, as the
+/// speed varies little over a piece. Check: midway (in t) between neighbouring nodes, where
+/// an interpolant's error peaks, the exact arc length s* is known the same way; the error
+/// there is |s(t(s*)) - s*| = |integral of the speed from t* to t(s*)|, the speed taken at the
+/// middle of that tiny interval (exact to third order in it).
+template <int D>
+Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
+  const auto& x = lobatto();
+  Trial p{};
+  const double mt = 0.5 * (t0 + t1), ht = 0.5 * (t1 - t0);
+  std::array<double, kNodes - 1> check_t{}, check_s{};
+  p.t[0] = t0;
+  p.s[0] = s0;
+  for (std::size_t j = 1; j < kNodes; ++j) {
+    p.t[j] = j + 1 == kNodes ? t1 : mt + ht * x[j];
+    check_t[j - 1] = 0.5 * (p.t[j - 1] + p.t[j]);
+  }
+  // The 4-point rule on each half gap: all 4 (2 n - 2) squared speeds, then their roots, in
+  // loops without branches (they vectorize), then the sums.
+  constexpr std::size_t gaps = 2 * (kNodes - 1);
+  constexpr auto xi = GaussLegendre4::node;
+  constexpr auto wt = GaussLegendre4::weight;
+  std::array<double, gaps> from{}, half_gap{};
+  for (std::size_t j = 0; j + 1 < kNodes; ++j) {
+    from[2 * j] = p.t[j];
+    half_gap[2 * j] = 0.5 * (check_t[j] - p.t[j]);
+    from[2 * j + 1] = check_t[j];
+    half_gap[2 * j + 1] = 0.5 * (p.t[j + 1] - check_t[j]);
+  }
+  std::array<double, 4 * gaps> speed{};
+  for (std::size_t g = 0; g < gaps; ++g)
+    for (std::size_t q = 0; q < 4; ++q) {
+      const double t = from[g] + half_gap[g] * (1.0 + xi[q]);
+      const Vec<D> d = seg.first_derivative(t);
+      speed[4 * g + q] = dot(d, d);
+    }
+  bool squares_in_range = true;  // else (coordinates beyond ~1e145) norm() per node
+  for (const double sq : speed) squares_in_range &= sq > 1e-290 && sq < 1e290;
+  if (squares_in_range) {
+    for (double& v : speed) v = std::sqrt(v);
+  } else {
+    for (std::size_t g = 0; g < gaps; ++g)
+      for (std::size_t q = 0; q < 4; ++q) speed[4 * g + q] = norm(seg.first_derivative(from[g] + half_gap[g] * (1.0 + xi[q])));
+  }
+  const auto length = [&](std::size_t g) {
+    const double* v = &speed[4 * g];
+    return half_gap[g] * (wt[0] * (v[0] + v[3]) + wt[1] * (v[1] + v[2]));
+  };
+  for (std::size_t j = 1; j < kNodes; ++j) {
+    check_s[j - 1] = p.s[j - 1] + length(2 * j - 2);
+    p.s[j] = check_s[j - 1] + length(2 * j - 1);
+  }
+  const double s1 = p.s[kNodes - 1];
+  p.mid = 0.5 * (s0 + s1);
+  const double half = 0.5 * (s1 - s0);
+  p.inv_half = 1.0 / half;
+  std::array<double, kNodes> u{};
+  for (std::size_t j = 0; j < kNodes; ++j) u[j] = std::clamp((p.s[j] - p.mid) * p.inv_half, -1.0, 1.0);
+  u[0] = -1.0, u[kNodes - 1] = 1.0;
+  p.coeff = interpolate(u, p.t);
+  p.error = 0.0;
+  for (std::size_t j = 0; j + 1 < kNodes; ++j) {
+    const double t = std::clamp(horner(p.coeff, (check_s[j] - p.mid) * p.inv_half), t0, t1);
+    const double v = fast_norm(seg.first_derivative(0.5 * (t + check_t[j])));
+    const double e = std::fabs((t - check_t[j]) * v);
+    p.error = e > p.error || !(e == e) ? e : p.error;  // NaN wins: such a piece never passes
+  }
+  return p;
 }
 
 }  // namespace
@@ -78,74 +137,56 @@ FastInverse<D>::FastInverse(const ArcLengthTable<D>& table, double tolerance) : 
     throw Error(ErrorCode::invalid_argument, "fast method tolerance " + std::to_string(tolerance) + " must be > 0");
   const std::size_t panels = table.first_panel(table.spline().path_segment_count());
   start_.reserve(panels);
-  for (std::size_t p = 0; p < panels; ++p)
-    build_piece(table.panel_segment(p), table.panel_start(p), table.panel_end(p), table.panel_length(p),
-                table.panel_end_length(p), 0);
+  for (std::size_t p = 0; p < panels; ++p) {
+    const std::size_t segment = table.panel_segment(p);
+    const Segment<D>& seg = table.spline().segments()[segment];
+    const double t0 = table.panel_start(p), t1 = table.panel_end(p), s0 = table.panel_length(p);
+    if (!(table.panel_end_length(p) > s0)) continue;  // an empty panel (a zero-length stretch) holds no target
+    // One trial over the whole panel; its measured error tells how many equal parts (in t)
+    // will meet the tolerance: a degree-15 interpolant's error scales as the 16th power of
+    // the width, so split at once into that many parts, plus one for safety (the
+    // coefficients' decay, seen through the error it leaves), rather than halving.
+    const Trial whole = build_trial(seg, t0, t1, s0);
+    if (whole.error <= 0.5 * tolerance_) {
+      add_piece(segment, whole.s[0], whole.mid, whole.inv_half, whole.coeff, whole.error);
+      continue;
+    }
+    const double predicted = std::ceil(std::pow(2.0 * whole.error / tolerance_, 1.0 / kNodes)) + 1.0;
+    const int parts = static_cast<int>(std::clamp(predicted, 2.0, 64.0));
+    double s = s0;
+    for (int k = 0; k < parts; ++k) {
+      const double a = t0 + (t1 - t0) * k / parts, b = k + 1 == parts ? t1 : t0 + (t1 - t0) * (k + 1) / parts;
+      s = build_piece(segment, a, b, s, 0);
+    }
+  }
   end_ = table.path_length();
 }
 
 template <int D>
-void FastInverse<D>::build_piece(std::size_t segment, double t0, double t1, double s0, double s1, int depth) {
-  const Segment<D>& seg = table_->spline().segments()[segment];
-  const double mid = 0.5 * (s0 + s1), half = 0.5 * (s1 - s0);
-  if (!(half > 0.0)) return;  // an empty panel (a zero-length stretch) holds no target
-  const auto& u = cheb_nodes();
-  std::array<double, kNodes> t{};
-  double vmax = 0.0;
-  for (std::size_t j = 0; j < kNodes; ++j) {
-    t[j] = invert(seg, t0, t1, s0, s1, mid + half * u[j]);
-    vmax = std::max(vmax, fast_norm(seg.first_derivative(t[j])));
-  }
-  // Chebyshev coefficients (a discrete cosine transform of the node values), then the power basis.
-  std::array<double, kNodes> c{}, power{};
-  const auto& C = dct();
-  for (std::size_t k = 0; k < kNodes; ++k) {
-    double sum = 0.0;
-    for (std::size_t j = 0; j < kNodes; ++j) sum += t[j] * C[k][j];
-    c[k] = sum * (k == 0 ? 1.0 : 2.0) / kNodes;
-  }
-  const auto& T = cheb_power();
-  for (std::size_t k = 0; k < kNodes; ++k)
-    for (std::size_t i = 0; i < kNodes; ++i) power[i] += c[k] * T[k][i];
-  const auto eval = [&](double x) {
-    double r = 0.0;
-    for (std::size_t i = kNodes; i-- > 0;) r = r * x + power[i];
-    return std::clamp(r, t0, t1);
-  };
-  // The measured error between and beyond the nodes, and the tail estimate.
-  double measured = 0.0;
-  static const std::array<double, kNodes + 1> checks = [] {
-    std::array<double, kNodes + 1> x{};
-    for (int j = 0; j <= kNodes; ++j) x[static_cast<std::size_t>(j)] = std::cos(M_PI * j / kNodes);
-    return x;
-  }();
-  for (const double x : checks) {
-    const double s = mid + half * x;
-    measured = std::max(measured, std::fabs(s0 + gauss_arc_length(seg, t0, eval(x)) - s));
-  }
-  const double bound = 2.0 * measured + (std::fabs(c[kNodes - 2]) + std::fabs(c[kNodes - 1])) * vmax;
-  if (bound > tolerance_ && depth < 40 && half > 64.0 * DBL_EPSILON * std::max(std::fabs(s1), 1.0)) {
-    // A degree-7 interpolant's error scales as the 8th power of the width: split at once into
-    // as many equal parts (in s) as that predicts, plus one for safety, rather than halving.
-    const double predicted = std::ceil(std::pow(bound / tolerance_, 1.0 / kNodes)) + 1.0;
-    const int parts = static_cast<int>(std::clamp(predicted, 2.0, 64.0));
-    double ta = t0, sa = s0;
-    for (int k = 1; k <= parts; ++k) {
-      const double sb = k == parts ? s1 : s0 + (s1 - s0) * k / parts;
-      const double tb = k == parts ? t1 : invert(seg, t0, t1, s0, s1, sb);
-      const double sb_exact = k == parts ? s1 : s0 + gauss_arc_length(seg, t0, tb);
-      build_piece(segment, ta, tb, sa, sb_exact, depth + 1);
-      ta = tb;
-      sa = sb_exact;
-    }
-    return;
-  }
-  bound_ = std::max(bound_, bound);
-  start_.push_back(s0);
+void FastInverse<D>::add_piece(std::size_t segment, double start, double mid, double inv_half,
+                               const std::array<double, fast_inverse_terms>& coeff, double error) {
+  // The bound: twice the largest error measured (the peaks lie near, not exactly at, the
+  // check points).
+  bound_ = std::max(bound_, 2.0 * error);
+  start_.push_back(start);
   mid_.push_back(mid);
-  inv_half_.push_back(1.0 / half);
+  inv_half_.push_back(inv_half);
   segment_.push_back(segment);
-  coeff_.push_back(power);
+  coeff_.push_back(coeff);
+}
+
+template <int D>
+double FastInverse<D>::build_piece(std::size_t segment, double t0, double t1, double s0, int depth) {
+  const Segment<D>& seg = table_->spline().segments()[segment];
+  const Trial p = build_trial(seg, t0, t1, s0);
+  const double s1 = p.s[kNodes - 1];
+  // Below 64 ulps of s a piece cannot get more accurate: keep it (its bound says so).
+  if (!(2.0 * p.error <= tolerance_) && depth < 40 && s1 - s0 > 64.0 * DBL_EPSILON * std::max(std::fabs(s1), 1.0)) {
+    const double tm = 0.5 * (t0 + t1);
+    return build_piece(segment, tm, t1, build_piece(segment, t0, tm, s0, depth + 1), depth + 1);
+  }
+  add_piece(segment, s0, p.mid, p.inv_half, p.coeff, p.error);
+  return s1;
 }
 
 template <int D>
@@ -177,7 +218,8 @@ void FastInverse<D>::place_sorted(std::span<const double> targets, std::span<Sam
     const double* c = coeff_[p].data();
     for (std::size_t j = k; j < last; ++j) {
       const double u = (targets[j] - m) * ih;
-      double t = ((((((c[7] * u + c[6]) * u + c[5]) * u + c[4]) * u + c[3]) * u + c[2]) * u + c[1]) * u + c[0];
+      double t = c[fast_inverse_terms - 1];
+      for (std::size_t i = fast_inverse_terms - 1; i-- > 0;) t = t * u + c[i];
       t = std::min(std::max(t, 0.0), h);
       out[j] = {segment_[p], t, knot + t, seg.position(t), targets[j], targets[j]};
     }

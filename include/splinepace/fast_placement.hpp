@@ -2,16 +2,18 @@
 // polynomial in s, with an error bound that is checked at build time; then placing a sample is
 // one polynomial and one cubic evaluation, with no root finding.
 //
-// Build. Each arc-length panel (arc_length.hpp: the speed is smooth on it, so t(s) is too) is a
-// piece to start with. On a piece [s0, s1], t(s) is interpolated at the 8 Chebyshev points of
-// the first kind; the node values come from an exact inversion (Newton on the panel's 8-point
-// Gauss–Legendre arc length, to rounding). The interpolant is kept in the power basis of
-// u = (2 s - s0 - s1)/(s1 - s0) in [-1, 1] (degree 7: one cache line per piece, Horner's rule).
-// Its error is then measured, not assumed: at the 9 points between and beyond the nodes (where
-// a Chebyshev interpolant's error peaks), the exact arc length of the approximated parameter
-// is compared with the requested one. The piece's bound is twice the largest measured error
-// plus the size of its last two Chebyshev coefficients times the largest speed (the tail
-// estimate); a piece whose bound exceeds the tolerance is split in two and rebuilt.
+// Build, about 1 us per segment at the default tolerance. A piece lies in one arc-length panel
+// (arc_length.hpp: the speed is smooth on it, so t(s) is too). On a piece [t0, t1], t(s) is
+// interpolated at the images of the 16 Chebyshev–Lobatto points in t: their arc lengths are
+// running sums of short 4-point rules, so no inversion is needed, and they lie close to
+// Chebyshev points in s. The interpolant (degree 15) is kept in the power basis of
+// u = (2 s - s0 - s1)/(s1 - s0) in [-1, 1] (two cache lines per piece, Horner's rule). Its
+// error is then measured, not assumed: midway between neighbouring nodes (where an
+// interpolant's error peaks) the exact arc length of the approximated parameter is compared
+// with the requested one; the piece's bound is twice the largest measured error. Pieces are
+// chosen from a first trial over the whole panel: its error, which the decay of the
+// coefficients leaves, predicts how many equal parts meet the tolerance (the error scales as
+// the 16th power of the width); a part that still fails is halved.
 //
 // The tolerance is absolute, in arc length: for M samples over length L at 1e-6 of the ideal
 // step, 1e-6 L/(M - 1). error_bound() reports the largest bound over all pieces.
@@ -26,6 +28,9 @@
 #include "splinepace/placement.hpp"
 
 namespace splinepace {
+
+/// Coefficients per piece of FastInverse (degree 15).
+inline constexpr std::size_t fast_inverse_terms = 16;
 
 template <int D>
 class FastInverse {
@@ -46,7 +51,9 @@ class FastInverse {
   double param(std::size_t p, double s) const {
     const double u = (s - mid_[p]) * inv_half_[p];
     const double* c = coeff_[p].data();
-    return ((((((c[7] * u + c[6]) * u + c[5]) * u + c[4]) * u + c[3]) * u + c[2]) * u + c[1]) * u + c[0];
+    double r = c[fast_inverse_terms - 1];
+    for (std::size_t i = fast_inverse_terms - 1; i-- > 0;) r = r * u + c[i];
+    return r;
   }
   std::size_t segment(std::size_t p) const { return segment_[p]; }
   /// Places non-decreasing targets into `out` (same size) piece by piece: the inner loop over
@@ -58,7 +65,11 @@ class FastInverse {
   double piece_end(std::size_t p) const { return p + 1 < start_.size() ? start_[p + 1] : end_; }
 
  private:
-  void build_piece(std::size_t segment, double t0, double t1, double s0, double s1, int depth);
+  /// Builds [t0, t1] of a segment (s0 = s(t0)), halving until the tolerance is met; returns
+  /// the arc length at t1.
+  double build_piece(std::size_t segment, double t0, double t1, double s0, int depth);
+  void add_piece(std::size_t segment, double start, double mid, double inv_half,
+                 const std::array<double, fast_inverse_terms>& coeff, double error);
 
   const ArcLengthTable<D>* table_;
   double tolerance_;
@@ -66,7 +77,7 @@ class FastInverse {
   double end_ = 0.0;
   LargeVector<double> start_, mid_, inv_half_;
   LargeVector<std::size_t> segment_;
-  LargeVector<std::array<double, 8>> coeff_;
+  LargeVector<std::array<double, fast_inverse_terms>> coeff_;
 };
 
 /// Places targets with a FastInverse, marching through its pieces; s in the result is the
