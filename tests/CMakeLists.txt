@@ -13,6 +13,7 @@ add_executable(splinepace_tests
   implicit_test.cpp
   interpolants_test.cpp
   io_test.cpp
+  large_allocator_test.cpp
   measures_test.cpp
   paper_method_test.cpp
   placement_test.cpp
@@ -24,7 +25,9 @@ target_compile_definitions(splinepace_tests PRIVATE SPLINEPACE_EXAMPLES_DIR="${P
 gtest_discover_tests(splinepace_tests DISCOVERY_TIMEOUT 60)
 
 if(SPLINEPACE_BUILD_CLI)
-  add_executable(splinepace_cli_tests cli_test.cpp hostile_test.cpp)
+  add_executable(splinepace_cli_tests cli_test.cpp hostile_test.cpp worker_pool_test.cpp
+                                     ${PROJECT_SOURCE_DIR}/tools/cli/worker_pool.cpp)
+  target_include_directories(splinepace_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
   target_link_libraries(splinepace_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gmock
                                                      GTest::gtest_main splinepace_warnings)
   find_program(SPLINEPACE_XMLLINT xmllint)

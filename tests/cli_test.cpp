@@ -768,3 +768,32 @@ TEST_F(Cli, ThreadsGiveTheSameSamples) {
   for (std::size_t k = 1; k < a.size(); k += 997) EXPECT_NEAR(std::stod(a[k][6]), std::stod(b[k][6]), 1e-12 * L) << k;
   EXPECT_EQ(a.back(), b.back());
 }
+
+// Rows are made in chunks of 65536 by several workers and written in order: across chunk
+// and worker boundaries the JSON output has every k once, in order, with the CSV's values.
+TEST_F(Cli, ChunkedOutputKeepsTheOrderAcrossChunksAndWorkers) {
+  const std::string in = write("line.csv", "0,0\n1,0.5\n2,-0.5\n3,1\n4,0\n");
+  const std::string n = "140001";
+  const Result csv = run({"sample", "--in", in, "--count", n, "--threads", "2", "--out", path("c.csv")});
+  const Result json = run({"sample", "--in", in, "--count", n, "--threads", "3", "--out", path("c.json")});
+  const Result summary = run({"sample", "--in", in, "--count", n, "--threads", "2", "--summary-only"});
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  ASSERT_EQ(json.status, 0) << json.err;
+  ASSERT_EQ(summary.status, 0) << summary.err;
+  const auto rows = csv_rows(slurp(path("c.csv")));
+  const auto doc = nlohmann::json::parse(slurp(path("c.json")));
+  const auto& samples = doc["samples"];
+  ASSERT_EQ(samples.size(), 140001u);
+  ASSERT_EQ(rows.size(), 140002u);  // and the header
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    ASSERT_EQ(samples[k]["k"].get<std::size_t>(), k + 1);
+    ASSERT_EQ(std::stod(rows[k + 1][0]), static_cast<double>(k + 1));
+    if (k % 4999 == 0 || (k + 1) % 65536 <= 1) {
+      ASSERT_EQ(samples[k]["s"].get<double>(), std::stod(rows[k + 1][6])) << k;
+    }
+  }
+  // --summary-only did the same work: the same measured error as the written run.
+  const auto s = nlohmann::json::parse(summary.out);
+  EXPECT_EQ(s["max_abs_s_error"], doc["summary"]["max_abs_s_error"]);
+  EXPECT_EQ(s["count"].get<std::size_t>(), 140001u);
+}

@@ -68,8 +68,9 @@ class ExactPlacer {
 /// length is the previous seed's plus a 4-point rule between the two seeds, and one step that
 /// solves the fourth-order Taylor model of s(t) - L (two for a far seed) finishes it, accepted
 /// when the step is within 1e-3 of the panel width and its predicted error below rounding. No
-/// sample waits for the one before, so more of the work overlaps (about 0.75 of the serial
-/// march's time on the benchmark). Panels with fewer than 4 targets, panels that end where
+/// sample waits for the one before, and each stage is a loop without branches over up to 256
+/// samples (rare cases are flagged and redone after it), so the stages vectorize: about a
+/// third of the serial march's time on the benchmark. Panels with fewer than 4 targets, panels that end where
 /// the speed nearly vanishes, coordinates near the 1e+-150 limits and any sample whose test
 /// fails go to ExactPlacer. The results agree with ExactPlacer's to rounding.
 /// @throws Error (invalid_argument) for a target outside [0, path length], a decreasing

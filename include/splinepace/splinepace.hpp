@@ -9,6 +9,7 @@
 #include "splinepace/fast_placement.hpp"
 #include "splinepace/implicit.hpp"
 #include "splinepace/interpolants.hpp"
+#include "splinepace/large_allocator.hpp"
 #include "splinepace/measures.hpp"
 #include "splinepace/motion.hpp"
 #include "splinepace/paper_method.hpp"

@@ -1,11 +1,19 @@
 #include "worker_pool.hpp"
 
 #include <algorithm>
+#include <system_error>
 
 namespace splinepace::cli {
 
 WorkerPool::WorkerPool(unsigned workers) : workers_(std::max(1u, workers)), errors_(workers_) {
-  for (unsigned part = 1; part < workers_; ++part) threads_.emplace_back([this, part] { serve(part); });
+  for (unsigned part = 1; part < workers_; ++part) {
+    try {
+      threads_.emplace_back([this, part] { serve(part); });
+    } catch (const std::system_error&) {  // no more threads (or none, as in a browser): fewer parts
+      workers_ = part;
+      break;
+    }
+  }
 }
 
 WorkerPool::~WorkerPool() {

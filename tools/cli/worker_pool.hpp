@@ -15,7 +15,8 @@ namespace splinepace::cli {
 
 class WorkerPool {
  public:
-  /// `workers` parts per job (at least 1): the caller runs part 0, workers - 1 threads the rest.
+  /// `workers` parts per job (at least 1): the caller runs part 0, workers - 1 threads the rest
+  /// (fewer where the system starts no more threads; size() tells).
   explicit WorkerPool(unsigned workers);
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
