@@ -108,6 +108,39 @@ static void BM_PlaceUniformFastBatch(benchmark::State& state) {
 }
 BENCHMARK(BM_PlaceUniformFastBatch)->Args({10000, 1000000})->Unit(benchmark::kMillisecond);
 
+// Streaming, as the command does: targets placed chunk by chunk into one reused buffer that
+// stays in cache, so the figure is the placement's own cost, not the memory bandwidth of
+// storing 56-byte samples (BM_PlaceUniformFastBatch and BM_PlaceUniformExactSorted store all).
+template <class Place>
+void place_streaming(benchmark::State& state, const std::vector<double>& targets, Place place) {
+  constexpr std::size_t chunk = 4096;
+  std::vector<splinepace::Sample<2>> buffer(chunk);
+  for (auto _ : state) {
+    for (std::size_t first = 0; first < targets.size(); first += chunk) {
+      const std::size_t n = std::min(chunk, targets.size() - first);
+      place(std::span<const double>(targets).subspan(first, n), std::span<splinepace::Sample<2>>(buffer).first(n));
+      benchmark::DoNotOptimize(buffer.data());
+      benchmark::ClobberMemory();
+    }
+  }
+  bench::report_per_sample(state, targets.size());
+}
+
+static void BM_PlaceUniformFastStream(benchmark::State& state) {
+  const bench::Walk walk(10000);
+  const std::size_t count = 1000000;
+  const splinepace::FastInverse<2> inverse(walk.table, 1e-6 * walk.table.path_length() / static_cast<double>(count - 1));
+  place_streaming(state, walk.uniform_targets(count), [&](auto targets, auto out) { inverse.place_sorted(targets, out); });
+}
+BENCHMARK(BM_PlaceUniformFastStream)->Unit(benchmark::kMillisecond);
+
+static void BM_PlaceUniformExactStream(benchmark::State& state) {
+  const bench::Walk walk(10000);
+  place_streaming(state, walk.uniform_targets(1000000),
+                  [&](auto targets, auto out) { splinepace::place_exact_sorted<2>(walk.table, targets, out); });
+}
+BENCHMARK(BM_PlaceUniformExactStream)->Unit(benchmark::kMillisecond);
+
 // The exact method on all cores: contiguous ranges, one march each.
 static void BM_PlaceUniformExactParallel(benchmark::State& state) {
   const bench::Walk walk(10000);

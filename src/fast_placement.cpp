@@ -36,16 +36,21 @@ struct Trial {
 /// Newton's divided differences, then the Newton form expanded; O(n^2), accurate for
 /// ordered points).
 std::array<double, kNodes> interpolate(const std::array<double, kNodes>& u, std::array<double, kNodes> c) {
-  // Each level reads the previous level only (through a copy), so its loop vectorizes.
-  std::array<double, kNodes> prev;
+  // The n (n - 1) / 2 differences u[j] - u[j - k], inverted in one loop (it vectorizes), so
+  // the levels below multiply rather than divide.
+  std::array<double, kNodes*(kNodes - 1) / 2> inv;
+  std::size_t i = 0;
+  for (std::size_t k = 1; k < kNodes; ++k)
+    for (std::size_t j = k; j < kNodes; ++j) inv[i++] = u[j] - u[j - k];
+  for (double& d : inv) d = 1.0 / d;
+  i = 0;
   for (std::size_t k = 1; k < kNodes; ++k) {
-    prev = c;
-    for (std::size_t j = k; j < kNodes; ++j) c[j] = (prev[j] - prev[j - 1]) / (u[j] - u[j - k]);
+    // Descending j: c[j - 1] is still the previous level's value.
+    for (std::size_t j = kNodes - 1; j >= k; --j) c[j] = (c[j] - c[j - 1]) * inv[i + (j - k)];
+    i += kNodes - k;
   }
-  for (std::size_t k = kNodes - 1; k-- > 0;) {
-    prev = c;
-    for (std::size_t j = k; j + 1 < kNodes; ++j) c[j] = prev[j] - u[k] * prev[j + 1];
-  }
+  for (std::size_t k = kNodes - 1; k-- > 0;)
+    for (std::size_t j = k; j + 1 < kNodes; ++j) c[j] -= u[k] * c[j + 1];
   return c;
 }
 
@@ -95,8 +100,9 @@ Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
       const Vec<D> d = seg.first_derivative(t);
       speed[4 * g + q] = dot(d, d);
     }
-  bool squares_in_range = true;  // else (coordinates beyond ~1e145) norm() per node
-  for (const double sq : speed) squares_in_range &= sq > 1e-290 && sq < 1e290;
+  unsigned squares_in_range = 1;  // else (coordinates beyond ~1e145) norm() per node
+  for (const double sq : speed)
+    squares_in_range &= static_cast<unsigned>(sq > 1e-290) & static_cast<unsigned>(sq < 1e290);
   if (squares_in_range) {
     for (double& v : speed) v = std::sqrt(v);
   } else {
@@ -119,13 +125,19 @@ Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
   for (std::size_t j = 0; j < kNodes; ++j) u[j] = std::clamp((p.s[j] - p.mid) * p.inv_half, -1.0, 1.0);
   u[0] = -1.0, u[kNodes - 1] = 1.0;
   p.coeff = interpolate(u, p.t);
-  p.error = 0.0;
+  std::array<double, kNodes - 1> error{};
   for (std::size_t j = 0; j + 1 < kNodes; ++j) {
-    const double t = std::clamp(horner(p.coeff, (check_s[j] - p.mid) * p.inv_half), t0, t1);
-    const double v = fast_norm(seg.first_derivative(0.5 * (t + check_t[j])));
-    const double e = std::fabs((t - check_t[j]) * v);
-    p.error = e > p.error || !(e == e) ? e : p.error;  // NaN wins: such a piece never passes
+    const double t = std::min(std::max(horner(p.coeff, (check_s[j] - p.mid) * p.inv_half), t0), t1);
+    const Vec<D> d = seg.first_derivative(0.5 * (t + check_t[j]));
+    error[j] = std::fabs(t - check_t[j]) * fast_norm(d);
   }
+  p.error = 0.0;
+  unsigned finite = 1;
+  for (const double e : error) {
+    p.error = std::max(p.error, e);
+    finite &= static_cast<unsigned>(e <= DBL_MAX);
+  }
+  if (!finite) p.error = INFINITY;  // NaN or overflow: such a piece never passes
   return p;
 }
 
@@ -205,7 +217,9 @@ void FastInverse<D>::place_sorted(std::span<const double> targets, std::span<Sam
   if (!(targets[0] >= 0.0) || !(targets[n - 1] <= total))
     throw Error(ErrorCode::invalid_argument, "place_sorted: targets must lie in [0, path length]");
   std::size_t k = 0;
-  for (std::size_t p = 0; p < pieces && k < n; ++p) {
+  // From the first target's piece (a binary search): a caller streaming chunks of a long
+  // run would otherwise walk the pieces from the start for every chunk.
+  for (std::size_t p = pieces ? piece_of(targets[0]) : 0; p < pieces && k < n; ++p) {
     const double end = p + 1 < pieces ? start_[p + 1] : total;
     std::size_t last = k;
     while (last < n && (targets[last] < end || p + 1 == pieces)) {
@@ -216,12 +230,22 @@ void FastInverse<D>::place_sorted(std::span<const double> targets, std::span<Sam
     const Segment<D>& seg = spline.segments()[segment_[p]];
     const double m = mid_[p], ih = inv_half_[p], knot = spline.knots()[segment_[p]], h = seg.h;
     const double* c = coeff_[p].data();
-    for (std::size_t j = k; j < last; ++j) {
-      const double u = (targets[j] - m) * ih;
-      double t = c[fast_inverse_terms - 1];
-      for (std::size_t i = fast_inverse_terms - 1; i-- > 0;) t = t * u + c[i];
-      t = std::min(std::max(t, 0.0), h);
-      out[j] = {segment_[p], t, knot + t, seg.position(t), targets[j], targets[j]};
+    // The parameters first, in blocks, in a loop that vectorizes (one polynomial per lane);
+    // then the samples.
+    constexpr std::size_t block = 64;
+    for (std::size_t first = k; first < last; first += block) {
+      const std::size_t count = std::min(block, last - first);
+      alignas(64) std::array<double, block> param;
+      for (std::size_t j = 0; j < count; ++j) {
+        const double u = (targets[first + j] - m) * ih;
+        double t = c[fast_inverse_terms - 1];
+        for (std::size_t i = fast_inverse_terms - 1; i-- > 0;) t = t * u + c[i];
+        param[j] = std::min(std::max(t, 0.0), h);
+      }
+      for (std::size_t j = 0; j < count; ++j) {
+        const double t = param[j], target = targets[first + j];
+        out[first + j] = {segment_[p], t, knot + t, seg.position(t), target, target};
+      }
     }
     k = last;
   }

@@ -342,7 +342,9 @@ void place_exact_sorted(const ArcLengthTable<D>& table, std::span<const double> 
   constexpr std::size_t min_batch = 4, block = max_panel_block;
   ExactPlacer<D> march(table);
   std::array<bool, block> redo{};
-  std::size_t p = 0, k = 0;
+  // From the first target's panel (a binary search), not the path's start: callers stream
+  // chunks of a long run.
+  std::size_t p = targets.empty() ? 0 : table.panel_of_length(targets[0]), k = 0;
   const std::size_t n = targets.size();
   while (k < n) {
     const double L = targets[k];
