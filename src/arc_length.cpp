@@ -22,6 +22,20 @@ detail::Roots<3> speed_critical_points(const Segment<D>& seg) {
   return detail::roots_in(c, 0.0, seg.h);
 }
 
+/// True when |P'| >= floor on the whole segment, by the convex hull of the Bernstein
+/// coefficients of |P'|^2 (a quartic): then no speed minimum needs a cut and the root finding
+/// is skipped (most segments). With x = t/h, P' = b0 B0 + b1 B1 + b2 B2 (quadratic Bernstein);
+/// the product's coefficients are e_k = sum over i + j = k of C(2,i) C(2,j)/C(4,k) b_i.b_j.
+template <int D>
+bool speed_stays_above(const Segment<D>& seg, double floor) {
+  const double h = seg.h;
+  const Vec<D> b0 = seg.a[1], b1 = seg.a[1] + seg.a[2] * h, b2 = seg.a[1] + seg.a[2] * (2.0 * h) + seg.a[3] * (3.0 * h * h);
+  const double e0 = dot(b0, b0), e1 = dot(b0, b1), e2 = (2.0 * dot(b0, b2) + 4.0 * dot(b1, b1)) / 6.0, e3 = dot(b1, b2),
+               e4 = dot(b2, b2);
+  const double least = std::min({e0, e1, e2, e3, e4});
+  return least >= floor * floor && std::isfinite(least);
+}
+
 template <int D>
 struct PanelBuilder {
   const Segment<D>& seg;
@@ -56,9 +70,11 @@ ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline) : spline_(&splin
   const auto segs = spline.segments();
   knot_length_.assign(segs.size() + 1, 0.0);
   segment_panel_.assign(segs.size() + 1, 0);
-  panel_seg_.reserve(segs.size());
-  panel_t_.reserve(segs.size());
-  panel_s_.reserve(segs.size());
+  // Several panels per segment are usual (about 6 on a random walk); reserved pages that stay
+  // unused cost nothing.
+  panel_seg_.reserve(8 * segs.size());
+  panel_t_.reserve(8 * segs.size());
+  panel_s_.reserve(8 * segs.size());
   // Neumaier-compensated running sum of the panel lengths.
   double sum = 0.0, comp = 0.0;
   std::vector<double> starts, lengths;
@@ -67,21 +83,23 @@ ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline) : spline_(&splin
     // Cut at the speed minima that come near zero (below 1/8 of the larger end speed):
     // there sqrt(|P'|^2) has nearby complex singularities (a kink at a true cusp). Other
     // critical points leave the integrand analytic nearby and need no cut.
-    std::vector<double> cuts{0.0};
+    std::array<double, 5> cuts{0.0};  // the ends and at most 3 critical points
+    std::size_t n_cuts = 1;
     const double end_speed = std::max(fast_norm(seg.first_derivative(0.0)), fast_norm(seg.first_derivative(seg.h)));
-    for (double r : speed_critical_points(seg))
-      if (fast_norm(seg.first_derivative(r)) < 0.125 * end_speed) cuts.push_back(r);
-    cuts.push_back(seg.h);
+    if (!speed_stays_above(seg, 0.125 * end_speed))
+      for (double r : speed_critical_points(seg))
+        if (fast_norm(seg.first_derivative(r)) < 0.125 * end_speed) cuts[n_cuts++] = r;
+    cuts[n_cuts++] = seg.h;
     double rough = 0.0;
-    std::vector<double> pieces;
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-      pieces.push_back(gauss_arc_length(seg, cuts[k], cuts[k + 1]));
-      rough += pieces.back();
+    std::array<double, 4> pieces{};
+    for (std::size_t k = 0; k + 1 < n_cuts; ++k) {
+      pieces[k] = gauss_arc_length(seg, cuts[k], cuts[k + 1]);
+      rough += pieces[k];
     }
     starts.clear();
     lengths.clear();
     PanelBuilder<D> builder{seg, 1e-14 * rough, starts, lengths};
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) builder.adapt(cuts[k], cuts[k + 1], pieces[k], 0);
+    for (std::size_t k = 0; k + 1 < n_cuts; ++k) builder.adapt(cuts[k], cuts[k + 1], pieces[k], 0);
     segment_panel_[i] = panel_t_.size();
     knot_length_[i] = sum + comp;
     for (std::size_t k = 0; k < starts.size(); ++k) {
