@@ -12,15 +12,6 @@
 namespace splinepace {
 namespace {
 
-double knot_interval(double chord, Parameterization p) {
-  switch (p) {
-    case Parameterization::chord: return chord;
-    case Parameterization::centripetal: return std::sqrt(chord);
-    case Parameterization::uniform: return 1.0;
-  }
-  return chord;
-}
-
 std::string point_name(std::size_t i) { return "points[" + std::to_string(i) + "]"; }
 
 template <int D>
@@ -103,6 +94,90 @@ LargeVector<Vec<D>> open_moments(const LargeVector<Vec<D>>& p, const LargeVector
   return moments;
 }
 
+/// Moments of the natural spline (M_0 = M_{n-1} = 0), n >= 3: the interior rows above, which
+/// are strictly diagonally dominant (2 (h_{i-1} + h_i) > h_{i-1} + h_i), so elimination
+/// without pivoting is stable in either direction. A dedicated solve because it is the
+/// default and the common case: the off-diagonals are the h_i themselves and the slopes are
+/// formed on the way, so it keeps one array besides the moments (the general path keeps six).
+/// Elimination runs from both ends at once toward the middle row (a twisted factorization):
+/// each direction is a chain of dependent divisions, and two independent chains run in about
+/// the time of one.
+template <int D>
+LargeVector<Vec<D>> natural_moments(const LargeVector<Vec<D>>& p, const LargeVector<double>& h) {
+  const std::size_t n = p.size();
+  const std::size_t last = n - 2, middle = (1 + last) / 2;  // interior knots 1..last
+  LargeVector<Vec<D>> mom(n, Vec<D>{});  // the right-hand sides, eliminated, then the moments
+  LargeVector<double> pivot(n, 0.0);
+  // Slopes of the chords, one division per segment: each chain carries the one it shares
+  // with its next row.
+  const auto slope = [&](std::size_t i) { return (p[i + 1] - p[i]) * (1.0 / h[i]); };
+  Vec<D> top_slope = slope(0), bottom_slope = slope(last);
+  // Row i: h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = rhs_i. From the top, row i
+  // loses its M_{i-1} term (i = 1 .. middle - 1); from the bottom, its M_{i+1} term
+  // (i = last .. middle + 1).
+  for (std::size_t top = 1, bottom = last; top < middle || bottom > middle; ++top, --bottom) {
+    if (top < middle) {
+      double d = 2.0 * (h[top - 1] + h[top]);
+      const Vec<D> next = slope(top);
+      Vec<D> r = (next - top_slope) * 6.0;
+      top_slope = next;
+      if (top > 1) {
+        const double f = h[top - 1] / pivot[top - 1];
+        d -= f * h[top - 1];
+        r = r - mom[top - 1] * f;
+      }
+      pivot[top] = d;
+      mom[top] = r;
+    }
+    if (bottom > middle) {
+      double d = 2.0 * (h[bottom - 1] + h[bottom]);
+      const Vec<D> before = slope(bottom - 1);
+      Vec<D> r = (bottom_slope - before) * 6.0;
+      bottom_slope = before;
+      if (bottom < last) {
+        const double f = h[bottom] / pivot[bottom + 1];
+        d -= f * h[bottom];
+        r = r - mom[bottom + 1] * f;
+      }
+      pivot[bottom] = d;
+      mom[bottom] = r;
+    }
+  }
+  // The middle row loses both neighbours and is solved; then outward in both directions.
+  {
+    const std::size_t i = middle;  // between the two chains' slopes
+    double d = 2.0 * (h[i - 1] + h[i]);
+    Vec<D> r = (bottom_slope - top_slope) * 6.0;
+    if (i > 1) {
+      const double f = h[i - 1] / pivot[i - 1];
+      d -= f * h[i - 1];
+      r = r - mom[i - 1] * f;
+    }
+    if (i < last) {
+      const double f = h[i] / pivot[i + 1];
+      d -= f * h[i];
+      r = r - mom[i + 1] * f;
+    }
+    pivot[i] = d;
+    mom[i] = r;
+  }
+  for (std::size_t i = 1; i <= last; ++i)
+    if (!(pivot[i] > 0.0) || !std::isfinite(pivot[i]))
+      throw Error(ErrorCode::computation_failed, "the spline system is singular");
+  mom[middle] = mom[middle] * (1.0 / pivot[middle]);
+  for (std::size_t up = middle, down = middle; up > 1 || down < last;) {
+    if (up > 1) {
+      --up;
+      mom[up] = (mom[up] - mom[up + 1] * h[up]) * (1.0 / pivot[up]);
+    }
+    if (down < last) {
+      ++down;
+      mom[down] = (mom[down] - mom[down - 1] * h[down - 1]) * (1.0 / pivot[down]);
+    }
+  }
+  return mom;
+}
+
 /// Moments of a closed curve: p holds the m distinct points and the seam p[m] = p[0].
 template <int D>
 LargeVector<Vec<D>> periodic_moments(const LargeVector<Vec<D>>& p, const LargeVector<double>& h) {
@@ -171,9 +246,32 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
   for (const auto& q : p) scale = std::max(scale, max_abs(q));
 
   const std::size_t m = p.size() - 1;
+  // Each loop below computes without branches and collects its failures in a flag, so that
+  // it vectorizes; only when the flag is set does a second pass find the first failing
+  // segment for the error message.
   LargeVector<double> h(m);
+  unsigned failed = 0;
+  unsigned tiny = 0;  // a square below the normal range (chords under ~1e-145): norm() there
   for (std::size_t i = 0; i < m; ++i) {
-    const double d = fast_norm(p[i + 1] - p[i]);  // the chord
+    const Vec<D> chord = p[i + 1] - p[i];
+    const double sq = dot(chord, chord);  // no overflow: coordinates are below 1e150
+    h[i] = std::sqrt(sq);
+    tiny |= static_cast<unsigned>(!(sq > 1e-290));
+  }
+  if (tiny)
+    for (std::size_t i = 0; i < m; ++i) h[i] = norm(p[i + 1] - p[i]);
+  for (std::size_t i = 0; i < m; ++i)
+    failed |= static_cast<unsigned>(!(h[i] > coincident)) | static_cast<unsigned>(!(h[i] <= DBL_MAX));
+  // The knot intervals from the chords (checked below, before they are used).
+  switch (opt.parameterization) {
+    case Parameterization::chord: break;
+    case Parameterization::centripetal:
+      for (double& x : h) x = std::sqrt(x);
+      break;
+    case Parameterization::uniform: std::fill(h.begin(), h.end(), 1.0); break;
+  }
+  for (std::size_t i = 0; failed && i < m; ++i) {
+    const double d = norm(p[i + 1] - p[i]);
     if (!(d > coincident)) {
       const std::size_t j = (periodic && i + 1 == m) ? 0 : i + 1;
       throw Error(ErrorCode::coincident_points,
@@ -181,17 +279,16 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
                       (d > 0 ? " to within rounding" : "") + "; consecutive points must differ",
                   j);
     }
-    h[i] = knot_interval(d, opt.parameterization);
     if (!std::isfinite(h[i]) || !std::isfinite(d))
       throw Error(ErrorCode::non_finite_input, "the distance from " + point_name(i) + " to " +
                                                    point_name(i + 1) + " overflows a double", i);
   }
 
-  const LargeVector<Vec<D>> mom = periodic ? periodic_moments(p, h) : open_moments(p, h, opt);
+  const LargeVector<Vec<D>> mom = periodic                                       ? periodic_moments(p, h)
+                                  : opt.end == EndCondition::natural && p.size() >= 3 ? natural_moments(p, h)
+                                                                                      : open_moments(p, h, opt);
 
   s.segments_.resize(m);
-  s.knots_.resize(m + 1);
-  s.knots_[0] = 0.0;
   for (std::size_t i = 0; i < m; ++i) {
     // [HN] eq. (1) coefficients from the moments:
     //   a0 = P_i, a1 = (P_{i+1} - P_i)/h - h (2 M_i + M_{i+1})/6, a2 = M_i/2, a3 = (M_{i+1} - M_i)/(6h)
@@ -202,21 +299,29 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
     seg.a[1] = (p[i + 1] - p[i]) * inv_h - (mom[i] * 2.0 + mom[i + 1]) * (h[i] / 6.0);
     seg.a[2] = mom[i] * 0.5;
     seg.a[3] = (mom[i + 1] - mom[i]) * (inv_h / 6.0);
+    // Finite coefficients, and the cubic must reach P_{i+1}: at extreme magnitudes (chord
+    // length beyond about 1e150 or below 1e-150) a3 ~ scale/h^3 under- or overflows and it
+    // would not; refuse rather than return a curve that misses its own data. Normal fits
+    // meet this to about 1e-15 of the scale (the largest coordinate: no sqrt).
+    const double miss = max_abs(seg.position(h[i]) - p[i + 1]);
+    const double size = max_abs(seg.a[1]) + max_abs(seg.a[2]) + max_abs(seg.a[3]);
+    failed |= static_cast<unsigned>(!(miss <= 1e-9 * scale)) | static_cast<unsigned>(!(size <= DBL_MAX));
+  }
+  for (std::size_t i = 0; failed && i < m; ++i) {
+    const Segment<D>& seg = s.segments_[i];
     for (const auto& c : seg.a)
       if (!all_finite(c))
         throw Error(ErrorCode::computation_failed,
-                    "the spline coefficients of segment " + std::to_string(i + 1) +
-                        " overflow; rescale the data");
-    // At extreme magnitudes (chord length beyond about 1e150 or below 1e-150) a3 ~ scale/h^3
-    // under- or overflows and the cubic no longer reaches P_{i+1}: refuse rather than return
-    // a curve that misses its own data. Normal fits meet this to about 1e-15 of the scale.
-    if (!(max_abs(seg.position(h[i]) - p[i + 1]) <= 1e-9 * scale))  // largest coordinate: no sqrt
+                    "the spline coefficients of segment " + std::to_string(i + 1) + " overflow; rescale the data");
+    if (!(max_abs(seg.position(h[i]) - p[i + 1]) <= 1e-9 * scale))
       throw Error(ErrorCode::computation_failed,
                   "segment " + std::to_string(i + 1) +
                       " cannot be represented in double at this magnitude (its cubic coefficients under- or "
                       "overflow); rescale the data (to coordinates near 1) or use --param centripetal or uniform");
-    s.knots_[i + 1] = s.knots_[i] + h[i];
   }
+  s.knots_.resize(m + 1);
+  s.knots_[0] = 0.0;
+  for (std::size_t i = 0; i < m; ++i) s.knots_[i + 1] = s.knots_[i] + h[i];
   s.points_ = std::move(p);
   s.path_segments_ = opt.extra == ExtraPoint::none ? m : m - 1;
   s.closed_ = periodic;
