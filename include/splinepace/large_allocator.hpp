@@ -13,6 +13,8 @@
 
 #include <cstddef>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace splinepace {
@@ -38,6 +40,17 @@ struct LargeAllocator {
     return static_cast<T*>(detail::large_allocate(n * sizeof(T)));
   }
   void deallocate(T* p, std::size_t n) noexcept { detail::large_deallocate(p, n * sizeof(T)); }
+  /// Default-initializes (resize(n) leaves plain numbers unset rather than writing zeros
+  /// that the caller then overwrites: for arrays of millions, a pass over memory saved);
+  /// give the value (resize(n, 0.0), assign) where zeros are meant.
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
   template <class U>
   bool operator==(const LargeAllocator<U>&) const noexcept {
     return true;
