@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <exception>
+#include <span>
 #include <string>
+#include <thread>
 
 #include "poly_roots.hpp"
 #include "splinepace/error.hpp"
@@ -40,8 +43,9 @@ template <int D>
 struct PanelBuilder {
   const Segment<D>& seg;
   double tol;  // absolute tolerance for the whole segment
-  std::vector<double>& starts;
-  std::vector<double>& lengths;
+  LargeVector<double>& starts;
+  LargeVector<double>& lengths;
+  std::size_t first;  // this segment's first entry in starts
 
   /// `whole` is the 8-point rule on [a, b], which the parent computed as one of its halves.
   void adapt(double a, double b, double whole, int depth) {
@@ -53,7 +57,7 @@ struct PanelBuilder {
     const bool resolved = err <= tol * ((b - a) / seg.h) || err <= 4 * DBL_EPSILON * halves;
     // The depth and panel budgets only bound pathological input; smooth or cusped
     // segments resolve far earlier.
-    if (resolved || depth >= 60 || starts.size() >= 4096 || !(mid > a && mid < b)) {
+    if (resolved || depth >= 60 || starts.size() - first >= 4096 || !(mid > a && mid < b)) {
       starts.push_back(a);
       lengths.push_back(halves);
       return;
@@ -63,60 +67,102 @@ struct PanelBuilder {
   }
 };
 
+/// The panels of segments [begin, end): their starts and lengths, and the count per segment.
+template <int D>
+struct SegmentPanels {
+  LargeVector<double> starts, lengths;  // large: huge pages, as fresh memory costs more than the work
+  LargeVector<std::size_t> count;
+
+  void build(std::span<const Segment<D>> segs, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Segment<D>& seg = segs[i];
+      // Cut at the speed minima that come near zero (below 1/8 of the larger end speed):
+      // there sqrt(|P'|^2) has nearby complex singularities (a kink at a true cusp). Other
+      // critical points leave the integrand analytic nearby and need no cut.
+      std::array<double, 5> cuts{0.0};  // the ends and at most 3 critical points
+      std::size_t n_cuts = 1;
+      const double end_speed = std::max(fast_norm(seg.first_derivative(0.0)), fast_norm(seg.first_derivative(seg.h)));
+      if (!speed_stays_above(seg, 0.125 * end_speed))
+        for (double r : speed_critical_points(seg))
+          if (fast_norm(seg.first_derivative(r)) < 0.125 * end_speed) cuts[n_cuts++] = r;
+      cuts[n_cuts++] = seg.h;
+      double rough = 0.0;
+      std::array<double, 4> pieces{};
+      for (std::size_t k = 0; k + 1 < n_cuts; ++k) {
+        pieces[k] = gauss_arc_length(seg, cuts[k], cuts[k + 1]);
+        rough += pieces[k];
+      }
+      const std::size_t before = starts.size();
+      PanelBuilder<D> builder{seg, 1e-14 * rough, starts, lengths, before};
+      for (std::size_t k = 0; k + 1 < n_cuts; ++k) builder.adapt(cuts[k], cuts[k + 1], pieces[k], 0);
+      count.push_back(starts.size() - before);
+    }
+  }
+};
+
 }  // namespace
 
 template <int D>
-ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline) : spline_(&spline) {
+ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline, unsigned threads) : spline_(&spline) {
   const auto segs = spline.segments();
-  knot_length_.assign(segs.size() + 1, 0.0);
-  segment_panel_.assign(segs.size() + 1, 0);
-  // Several panels per segment are usual (about 6 on a random walk); reserved pages that stay
-  // unused cost nothing.
-  panel_seg_.reserve(8 * segs.size());
-  panel_t_.reserve(8 * segs.size());
-  panel_s_.reserve(8 * segs.size());
-  // Neumaier-compensated running sum of the panel lengths.
-  double sum = 0.0, comp = 0.0;
-  std::vector<double> starts, lengths;
-  for (std::size_t i = 0; i < segs.size(); ++i) {
-    const Segment<D>& seg = segs[i];
-    // Cut at the speed minima that come near zero (below 1/8 of the larger end speed):
-    // there sqrt(|P'|^2) has nearby complex singularities (a kink at a true cusp). Other
-    // critical points leave the integrand analytic nearby and need no cut.
-    std::array<double, 5> cuts{0.0};  // the ends and at most 3 critical points
-    std::size_t n_cuts = 1;
-    const double end_speed = std::max(fast_norm(seg.first_derivative(0.0)), fast_norm(seg.first_derivative(seg.h)));
-    if (!speed_stays_above(seg, 0.125 * end_speed))
-      for (double r : speed_critical_points(seg))
-        if (fast_norm(seg.first_derivative(r)) < 0.125 * end_speed) cuts[n_cuts++] = r;
-    cuts[n_cuts++] = seg.h;
-    double rough = 0.0;
-    std::array<double, 4> pieces{};
-    for (std::size_t k = 0; k + 1 < n_cuts; ++k) {
-      pieces[k] = gauss_arc_length(seg, cuts[k], cuts[k + 1]);
-      rough += pieces[k];
-    }
-    starts.clear();
-    lengths.clear();
-    PanelBuilder<D> builder{seg, 1e-14 * rough, starts, lengths};
-    for (std::size_t k = 0; k + 1 < n_cuts; ++k) builder.adapt(cuts[k], cuts[k + 1], pieces[k], 0);
-    segment_panel_[i] = panel_t_.size();
-    knot_length_[i] = sum + comp;
-    for (std::size_t k = 0; k < starts.size(); ++k) {
-      panel_seg_.push_back(i);
-      panel_t_.push_back(starts[k]);
-      panel_s_.push_back(sum + comp);
-      const double x = lengths[k];
-      const double t = sum + x;
-      comp += std::fabs(sum) >= std::fabs(x) ? (sum - t) + x : (x - t) + sum;
-      sum = t;
-    }
-    if (!std::isfinite(sum))
-      throw Error(ErrorCode::degenerate_geometry,
-                  "the arc length of segment " + std::to_string(i + 1) + " is not finite; rescale the data");
+  const std::size_t n = segs.size();
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  // Below a few thousand segments a thread costs more than it saves.
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 2048)));
+  std::vector<SegmentPanels<D>> parts(threads);
+  for (auto& part : parts) {  // several panels per segment are usual (about 6 on a random walk)
+    part.starts.reserve(8 * n / threads);
+    part.lengths.reserve(8 * n / threads);
   }
-  knot_length_[segs.size()] = sum + comp;
-  segment_panel_[segs.size()] = panel_t_.size();
+  if (threads == 1) {
+    parts[0].build(segs, 0, n);
+  } else {
+    std::vector<std::thread> pool;
+    std::vector<std::exception_ptr> errors(threads);
+    for (unsigned w = 0; w < threads; ++w)
+      pool.emplace_back([&, w] {
+        try {
+          parts[w].build(segs, n * w / threads, n * (w + 1) / threads);
+        } catch (...) {
+          errors[w] = std::current_exception();
+        }
+      });
+    for (auto& t : pool) t.join();
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
+  }
+  std::size_t panels = 0;
+  for (const auto& part : parts) panels += part.starts.size();
+  knot_length_.assign(n + 1, 0.0);
+  segment_panel_.assign(n + 1, 0);
+  panel_seg_.reserve(panels);
+  panel_t_.reserve(panels);
+  panel_s_.reserve(panels);
+  // Neumaier-compensated running sum of the panel lengths, in path order.
+  double sum = 0.0, comp = 0.0;
+  std::size_t i = 0;
+  for (const auto& part : parts) {
+    std::size_t k = 0;
+    for (const std::size_t count : part.count) {
+      segment_panel_[i] = panel_t_.size();
+      knot_length_[i] = sum + comp;
+      for (const std::size_t stop = k + count; k < stop; ++k) {
+        panel_seg_.push_back(i);
+        panel_t_.push_back(part.starts[k]);
+        panel_s_.push_back(sum + comp);
+        const double x = part.lengths[k];
+        const double t = sum + x;
+        comp += std::fabs(sum) >= std::fabs(x) ? (sum - t) + x : (x - t) + sum;
+        sum = t;
+      }
+      if (!std::isfinite(sum))
+        throw Error(ErrorCode::degenerate_geometry,
+                    "the arc length of segment " + std::to_string(i + 1) + " is not finite; rescale the data");
+      ++i;
+    }
+  }
+  knot_length_[n] = sum + comp;
+  segment_panel_[n] = panel_t_.size();
 }
 
 template <int D>

@@ -1,18 +1,52 @@
 #include "splinepace/large_allocator.hpp"
 
 #include <cstdlib>
+#include <mutex>
+#include <utility>
+#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
 
 namespace splinepace::detail {
+namespace {
+
+/// Freed blocks kept for reuse, up to a total of 64 MiB: a block handed back to the system
+/// comes back as fresh pages that the kernel zeroes on first touch, which for repeated work
+/// (a fit per frame, a benchmark loop) costs more than the work itself. Blocks are reused
+/// at exactly their size. Never destroyed (blocks may be freed during static destruction);
+/// what it holds at exit stays reachable.
+struct BlockCache {
+  std::mutex mutex;
+  std::vector<std::pair<void*, std::size_t>> blocks;
+  std::size_t bytes = 0;
+  static constexpr std::size_t limit = std::size_t{64} << 20;
+};
+
+BlockCache& cache() {
+  static BlockCache* c = new BlockCache;
+  return *c;
+}
+
+}  // namespace
 
 void* large_allocate(std::size_t bytes) {
   if (bytes < large_threshold) return ::operator new(bytes);
   // aligned_alloc needs a size that is a multiple of the alignment.
   const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
   if (rounded < bytes) throw std::bad_alloc();
+  {
+    BlockCache& c = cache();
+    const std::lock_guard lock(c.mutex);
+    for (std::size_t i = c.blocks.size(); i-- > 0;)
+      if (c.blocks[i].second == rounded) {
+        void* p = c.blocks[i].first;
+        c.blocks.erase(c.blocks.begin() + static_cast<std::ptrdiff_t>(i));
+        c.bytes -= rounded;
+        return p;
+      }
+  }
   void* p = std::aligned_alloc(huge_page, rounded);
   if (!p) throw std::bad_alloc();
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -22,8 +56,22 @@ void* large_allocate(std::size_t bytes) {
 }
 
 void large_deallocate(void* p, std::size_t bytes) noexcept {
-  if (bytes < large_threshold) ::operator delete(p);
-  else std::free(p);
+  if (bytes < large_threshold) {
+    ::operator delete(p);
+    return;
+  }
+  const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
+  try {
+    BlockCache& c = cache();
+    const std::lock_guard lock(c.mutex);
+    if (c.bytes + rounded <= BlockCache::limit) {
+      c.blocks.emplace_back(p, rounded);
+      c.bytes += rounded;
+      return;
+    }
+  } catch (...) {  // no memory for the cache's own list: give the block back instead
+  }
+  std::free(p);
 }
 
 }  // namespace splinepace::detail

@@ -139,3 +139,20 @@ TEST(ArcLength, FigureEightLengthMatchesPaperNotes) {
   EXPECT_NEAR(table.path_length(), 609.4715, 5e-5);
   EXPECT_GT(table.total_length(), table.path_length());  // the run-out segment
 }
+
+TEST(ArcLength, TheTableIsTheSameForAnyNumberOfThreads) {
+  // Enough segments that 2 and 3 workers are used (a thread takes at least 2048 segments).
+  const auto spline = fit_cubic_spline<2>(test::to_vecs<2>(reference::random_walk(7000, 2, 5)), {});
+  const ArcLengthTable<2> one(spline, 1);
+  for (unsigned threads : {2u, 3u, 0u}) {
+    const ArcLengthTable<2> many(spline, threads);
+    ASSERT_EQ(many.panel_count(), one.panel_count());
+    for (std::size_t p = 0; p < one.panel_count(); ++p) {
+      ASSERT_EQ(many.panel_segment(p), one.panel_segment(p));
+      ASSERT_EQ(many.panel_start(p), one.panel_start(p));
+      ASSERT_EQ(many.panel_length(p), one.panel_length(p));  // the same sums in the same order
+    }
+    for (std::size_t i = 0; i <= spline.segments().size(); ++i) ASSERT_EQ(many.first_panel(i), one.first_panel(i));
+    EXPECT_EQ(many.path_length(), one.path_length());
+  }
+}

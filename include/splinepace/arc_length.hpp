@@ -87,8 +87,10 @@ inline double gauss_arc_length(const Segment<D>& seg, double t0, double t1) {
 template <int D>
 class ArcLengthTable {
  public:
+  /// `threads` workers find the panels of contiguous ranges of segments (0: one per core);
+  /// the table is the same for any number of them (the sums run in one order afterwards).
   /// @throws Error (degenerate_geometry) if a length is not finite.
-  explicit ArcLengthTable(const CubicSpline<D>& spline);
+  explicit ArcLengthTable(const CubicSpline<D>& spline, unsigned threads = 1);
 
   const CubicSpline<D>& spline() const { return *spline_; }
   /// Length of the sampled range P_1..P_n (the run-out of an additional point excluded).

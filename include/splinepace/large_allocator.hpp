@@ -1,10 +1,12 @@
-// Memory for large arrays. Allocations of 1 MiB or more take whole 2 MiB blocks, aligned,
+// Memory for large arrays. Allocations of 256 KiB or more take whole 2 MiB blocks, aligned,
 // and on Linux are marked for transparent huge pages (madvise MADV_HUGEPAGE), which the
-// kernel then backs with 2 MiB pages where it can (so an array of 1 MiB may hold 2 MiB). Why: the first touch of a fresh 4 KiB page costs the kernel
-// several microseconds on a virtual machine (about 9 us measured on the benchmark machine:
-// 40 ns per 16-byte value written), more than the computation of the value; one 2 MiB page
-// costs about as much as 30 small ones, so a fresh array is filled at about 1 ns per 16
-// bytes. Smaller allocations, and systems without madvise, use plain operator new.
+// kernel then backs with 2 MiB pages where it can (so an array of 256 KiB may hold 2 MiB).
+// Why: the first touch of a fresh 4 KiB page costs the kernel several microseconds on a
+// virtual machine (about 9 us measured on the benchmark machine: 40 ns per 16-byte value
+// written), more than computing the value; one 2 MiB page costs about as much as 20 small
+// ones, so a fresh array is filled at about 1 ns per 16 bytes. Freed blocks are kept for
+// reuse (up to 64 MiB in all), so repeated work touches no fresh memory at all. Smaller
+// allocations, and systems without madvise, use plain operator new.
 //
 // The library keeps its own large arrays (spline segments, arc-length panels, fast-method
 // pieces) in LargeVector; a caller who keeps millions of samples in memory can do the same
@@ -25,7 +27,7 @@ namespace detail {
 void* large_allocate(std::size_t bytes);
 /// Frees what large_allocate(bytes) returned (the same `bytes`).
 void large_deallocate(void* p, std::size_t bytes) noexcept;
-inline constexpr std::size_t large_threshold = std::size_t{1} << 20;
+inline constexpr std::size_t large_threshold = std::size_t{256} << 10;
 inline constexpr std::size_t huge_page = std::size_t{2} << 20;
 }  // namespace detail
 

@@ -1,5 +1,6 @@
 #include "splinepace/io/csv.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -77,6 +78,11 @@ CsvTable parse_csv(std::string_view text, const std::string& source, std::size_t
   std::vector<std::string_view> fields;
   std::size_t line_no = 0;
   bool first = true;
+  // Room for every line at once (a count of newlines is cheap): growing by doubling would copy
+  // the values several times, each time into fresh memory.
+  const std::size_t line_estimate = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+  table.lines.reserve(line_estimate);
+  bool reserved = false;
   std::size_t pos = 0;
   while (pos <= text.size()) {
     const std::size_t nl = text.find('\n', pos);
@@ -113,19 +119,26 @@ CsvTable parse_csv(std::string_view text, const std::string& source, std::size_t
       }
       table.columns = fields.size();
     }
+    if (!reserved) {
+      table.values.reserve(line_estimate * table.columns);
+      reserved = true;
+    }
     if (fields.size() != table.columns)
       fail_at(source, line_no, "row has " + std::to_string(fields.size()) + " fields, expected " + std::to_string(table.columns) +
            " like the " + (table.header.empty() ? "first row" : "header"));
     for (std::size_t c = 0; c < fields.size(); ++c) {
       double v = 0.0;
-      const std::string col = table.header.empty() || !plain_name(table.header[c]) ? "column " + std::to_string(c + 1)
-                                                                                  : table.header[c];
-      switch (parse_double(fields[c], v)) {
-        case Parsed::number: break;
-        case Parsed::not_a_number:
-          fail_at(source, line_no, fields[c].empty() ? col + " is empty" : col + " is not a number: " + quote_value(fields[c]));
-        case Parsed::out_of_range: fail_at(source, line_no, col + " is out of the range of a double: " + quote_value(fields[c]));
-        case Parsed::not_finite: fail_at(source, line_no, col + " is " + (std::isnan(v) ? "NaN" : "infinite") + "; values must be finite");
+      const Parsed parsed = parse_double(fields[c], v);
+      if (parsed != Parsed::number) {  // the column's name only for the message
+        const std::string col = table.header.empty() || !plain_name(table.header[c]) ? "column " + std::to_string(c + 1)
+                                                                                    : table.header[c];
+        switch (parsed) {
+          case Parsed::number: break;
+          case Parsed::not_a_number:
+            fail_at(source, line_no, fields[c].empty() ? col + " is empty" : col + " is not a number: " + quote_value(fields[c]));
+          case Parsed::out_of_range: fail_at(source, line_no, col + " is out of the range of a double: " + quote_value(fields[c]));
+          case Parsed::not_finite: fail_at(source, line_no, col + " is " + (std::isnan(v) ? "NaN" : "infinite") + "; values must be finite");
+        }
       }
       table.values.push_back(v);
     }

@@ -34,7 +34,7 @@ std::string PointData::where(std::size_t i) const {
 }
 
 PointData parse_points_csv(std::string_view text, const std::string& source) {
-  const CsvTable table = parse_csv(text, source, 8);
+  CsvTable table = parse_csv(text, source, 8);
   PointData out;
   out.source = source;
   std::vector<std::size_t> cols;
@@ -57,9 +57,15 @@ PointData parse_points_csv(std::string_view text, const std::string& source) {
   }
   out.dimension = static_cast<int>(cols.size());
   out.lines = table.lines;
-  out.coords.reserve(table.rows() * cols.size());
-  for (std::size_t r = 0; r < table.rows(); ++r)
-    for (std::size_t c : cols) out.coords.push_back(table.at(r, c));
+  bool in_order = cols.size() == table.columns;  // x, y[, z] and nothing else: the values as they are
+  for (std::size_t c = 0; c < cols.size(); ++c) in_order = in_order && cols[c] == c;
+  if (in_order) {
+    out.coords = std::move(table.values);
+  } else {
+    out.coords.reserve(table.rows() * cols.size());
+    for (std::size_t r = 0; r < table.rows(); ++r)
+      for (std::size_t c : cols) out.coords.push_back(table.at(r, c));
+  }
   const std::size_t tc = table.column("tension"), cc = table.column("continuity"), bc = table.column("bias");
   if (!table.header.empty() && (tc != table.columns || cc != table.columns || bc != table.columns))
     for (std::size_t r = 0; r < table.rows(); ++r) {

@@ -40,7 +40,18 @@ std::string read_text(const std::string& path) {
   if (std::filesystem::is_directory(status)) fail(path, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, std::string("cannot open: ") + std::strerror(errno));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  if (std::filesystem::is_regular_file(status)) {  // one read of the whole file
+    std::error_code size_ec;
+    const auto size = std::filesystem::file_size(path, size_ec);
+    if (!size_ec) {
+      text.resize(static_cast<std::size_t>(size));
+      in.read(text.data(), static_cast<std::streamsize>(size));
+      text.resize(static_cast<std::size_t>(in.gcount()));  // a file that shrank meanwhile
+    }
+  }
+  // Whatever is left (a pipe or device, or a file that grew), by the stream.
+  text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   if (in.bad()) fail(path, "read error");
   return text;
 }

@@ -345,7 +345,7 @@ int run_exact(const io::PointData& data, const SplineArgs& sa, const SampleArgs&
   const CubicSpline<D> spline = fit_from<D>(data, sa);
   const double t_fit = ms_since(t0);
   t0 = Clock::now();
-  const ArcLengthTable<D> table(spline);
+  const ArcLengthTable<D> table(spline, a.threads);
   const double t_table = ms_since(t0);
   const double length = table.path_length();
   if (plan.laps > 1 && !spline.closed()) usage_error("--laps needs a closed path (--end periodic)");
