@@ -1,9 +1,13 @@
 #include "splinepace/io/samples.hpp"
 
 #include <array>
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <string_view>
 #include <nlohmann/json.hpp>
 
+#include "splinepace/detail/charconv.hpp"
 #include "splinepace/error.hpp"
 
 namespace splinepace::io {
@@ -89,18 +93,34 @@ void SampleWriter<D>::format(TextBuffer& buffer, std::size_t k, const Sample<D>&
       throw Error(ErrorCode::computation_failed, "sample " + std::to_string(k) + ": " +
                                                      names_[i].substr(names_[i].find('"') + 1, names_[i].rfind('"') - names_[i].find('"') - 1) +
                                                      " is not finite");
-  if (format_ == OutputFormat::json) buffer += k == 1 ? "  " : ",\n  ";
+  // The row is composed in a local array, numbers written in place by to_chars, and appended
+  // once: one copy per row rather than one per field.
+  std::array<char, 2048> row;  // 17 fields of at most 24 characters, JSON names, separators
+  char* out = row.data();
+  char* const end = row.data() + row.size();
+  const auto put = [&](std::string_view text) { out = std::copy(text.begin(), text.end(), out); };
+  if (format_ == OutputFormat::json) put(k == 1 ? "  " : ",\n  ");
+  std::string_view previous;  // the last number's text
   for (std::size_t i = 0; i < n; ++i) {
     if (format_ == OutputFormat::csv) {
-      if (i) buffer += ',';
+      if (i) *out++ = ',';
     } else {
-      buffer += std::string_view(names_[i]);
+      put(names_[i]);
     }
-    if (whole[i] && v[i] < 0.0) buffer += '-', append_number(buffer, static_cast<std::size_t>(-v[i]));
-    else if (whole[i]) append_number(buffer, static_cast<std::size_t>(v[i]));
-    else append_number(buffer, v[i]);
+    // A number equal to the one before (s and L nearly always are) is the same text: copied.
+    char* const begin = out;
+    if (whole[i]) {
+      if (v[i] < 0.0) *out++ = '-';
+      out = std::to_chars(out, end, static_cast<std::size_t>(std::fabs(v[i]))).ptr;
+    } else if (i > 0 && !whole[i - 1] && v[i] == v[i - 1]) {
+      out = std::copy(previous.data(), previous.data() + previous.size(), out);
+    } else {
+      out = detail::to_chars(out, end, v[i]).ptr;
+    }
+    previous = std::string_view(begin, static_cast<std::size_t>(out - begin));
   }
-  buffer += format_ == OutputFormat::csv ? "\n" : "}";
+  *out++ = format_ == OutputFormat::csv ? '\n' : '}';
+  buffer.append(row.data(), static_cast<std::size_t>(out - row.data()));
 }
 
 template <int D>
