@@ -98,16 +98,21 @@ LargeVector<Vec<D>> open_moments(const LargeVector<Vec<D>>& p, const LargeVector
 /// are strictly diagonally dominant (2 (h_{i-1} + h_i) > h_{i-1} + h_i), so elimination
 /// without pivoting is stable in either direction. A dedicated solve because it is the
 /// default and the common case: the off-diagonals are the h_i themselves and the slopes are
-/// formed on the way, so it keeps one array besides the moments (the general path keeps six).
+/// formed on the way, and it works in the output itself: M_i goes to segs[i].a[2] (M_0 and
+/// M_m = 0 are not stored; a[2] of segment 0 is set to 0), the pivots to segs[i].a[3][0],
+/// both overwritten by the coefficients afterwards. No other array, so a large fit touches
+/// no memory beyond its result (the general path keeps six arrays).
 /// Elimination runs from both ends at once toward the middle row (a twisted factorization):
 /// each direction is a chain of dependent divisions, and two independent chains run in about
 /// the time of one.
 template <int D>
-LargeVector<Vec<D>> natural_moments(const LargeVector<Vec<D>>& p, const LargeVector<double>& h) {
+void natural_moments_in_place(const LargeVector<Vec<D>>& p, const LargeVector<double>& h, std::span<Segment<D>> segs) {
   const std::size_t n = p.size();
   const std::size_t last = n - 2, middle = (1 + last) / 2;  // interior knots 1..last
-  LargeVector<Vec<D>> mom(n, Vec<D>{});  // the right-hand sides, eliminated, then the moments
-  LargeVector<double> pivot(n, 0.0);
+  // The right-hand sides, eliminated, then the moments; and the pivots.
+  const auto mom = [&](std::size_t i) -> Vec<D>& { return segs[i].a[2]; };
+  const auto pivot = [&](std::size_t i) -> double& { return segs[i].a[3][0]; };
+  mom(0) = Vec<D>{};
   // Slopes of the chords, one division per segment: each chain carries the one it shares
   // with its next row.
   const auto slope = [&](std::size_t i) { return (p[i + 1] - p[i]) * (1.0 / h[i]); };
@@ -122,12 +127,12 @@ LargeVector<Vec<D>> natural_moments(const LargeVector<Vec<D>>& p, const LargeVec
       Vec<D> r = (next - top_slope) * 6.0;
       top_slope = next;
       if (top > 1) {
-        const double f = h[top - 1] / pivot[top - 1];
+        const double f = h[top - 1] / pivot(top - 1);
         d -= f * h[top - 1];
-        r = r - mom[top - 1] * f;
+        r = r - mom(top - 1) * f;
       }
-      pivot[top] = d;
-      mom[top] = r;
+      pivot(top) = d;
+      mom(top) = r;
     }
     if (bottom > middle) {
       double d = 2.0 * (h[bottom - 1] + h[bottom]);
@@ -135,12 +140,12 @@ LargeVector<Vec<D>> natural_moments(const LargeVector<Vec<D>>& p, const LargeVec
       Vec<D> r = (bottom_slope - before) * 6.0;
       bottom_slope = before;
       if (bottom < last) {
-        const double f = h[bottom] / pivot[bottom + 1];
+        const double f = h[bottom] / pivot(bottom + 1);
         d -= f * h[bottom];
-        r = r - mom[bottom + 1] * f;
+        r = r - mom(bottom + 1) * f;
       }
-      pivot[bottom] = d;
-      mom[bottom] = r;
+      pivot(bottom) = d;
+      mom(bottom) = r;
     }
   }
   // The middle row loses both neighbours and is solved; then outward in both directions.
@@ -149,33 +154,32 @@ LargeVector<Vec<D>> natural_moments(const LargeVector<Vec<D>>& p, const LargeVec
     double d = 2.0 * (h[i - 1] + h[i]);
     Vec<D> r = (bottom_slope - top_slope) * 6.0;
     if (i > 1) {
-      const double f = h[i - 1] / pivot[i - 1];
+      const double f = h[i - 1] / pivot(i - 1);
       d -= f * h[i - 1];
-      r = r - mom[i - 1] * f;
+      r = r - mom(i - 1) * f;
     }
     if (i < last) {
-      const double f = h[i] / pivot[i + 1];
+      const double f = h[i] / pivot(i + 1);
       d -= f * h[i];
-      r = r - mom[i + 1] * f;
+      r = r - mom(i + 1) * f;
     }
-    pivot[i] = d;
-    mom[i] = r;
+    pivot(i) = d;
+    mom(i) = r;
   }
   for (std::size_t i = 1; i <= last; ++i)
-    if (!(pivot[i] > 0.0) || !std::isfinite(pivot[i]))
+    if (!(pivot(i) > 0.0) || !std::isfinite(pivot(i)))
       throw Error(ErrorCode::computation_failed, "the spline system is singular");
-  mom[middle] = mom[middle] * (1.0 / pivot[middle]);
+  mom(middle) = mom(middle) * (1.0 / pivot(middle));
   for (std::size_t up = middle, down = middle; up > 1 || down < last;) {
     if (up > 1) {
       --up;
-      mom[up] = (mom[up] - mom[up + 1] * h[up]) * (1.0 / pivot[up]);
+      mom(up) = (mom(up) - mom(up + 1) * h[up]) * (1.0 / pivot(up));
     }
     if (down < last) {
       ++down;
-      mom[down] = (mom[down] - mom[down - 1] * h[down - 1]) * (1.0 / pivot[down]);
+      mom(down) = (mom(down) - mom(down - 1) * h[down - 1]) * (1.0 / pivot(down));
     }
   }
-  return mom;
 }
 
 /// Moments of a closed curve: p holds the m distinct points and the seam p[m] = p[0].
@@ -284,21 +288,25 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
                                                    point_name(i + 1) + " overflows a double", i);
   }
 
-  const LargeVector<Vec<D>> mom = periodic                                       ? periodic_moments(p, h)
-                                  : opt.end == EndCondition::natural && p.size() >= 3 ? natural_moments(p, h)
-                                                                                      : open_moments(p, h, opt);
-
   s.segments_.resize(m);
+  // The moments: for the natural spline in the segments themselves (a[2]), else in an array.
+  const bool in_place = !periodic && opt.end == EndCondition::natural && p.size() >= 3;
+  LargeVector<Vec<D>> mom;
+  if (in_place) natural_moments_in_place<D>(p, h, s.segments_);
+  else mom = periodic ? periodic_moments(p, h) : open_moments(p, h, opt);
   for (std::size_t i = 0; i < m; ++i) {
     // [HN] eq. (1) coefficients from the moments:
     //   a0 = P_i, a1 = (P_{i+1} - P_i)/h - h (2 M_i + M_{i+1})/6, a2 = M_i/2, a3 = (M_{i+1} - M_i)/(6h)
+    // In place, M_{i+1} is read from segment i + 1 before that segment's turn (M_m = 0).
     Segment<D>& seg = s.segments_[i];
+    const Vec<D> m0 = in_place ? seg.a[2] : mom[i];
+    const Vec<D> m1 = in_place ? (i + 1 < m ? s.segments_[i + 1].a[2] : Vec<D>{}) : mom[i + 1];
     seg.h = h[i];
     seg.a[0] = p[i];
     const double inv_h = 1.0 / h[i];  // one division per segment
-    seg.a[1] = (p[i + 1] - p[i]) * inv_h - (mom[i] * 2.0 + mom[i + 1]) * (h[i] / 6.0);
-    seg.a[2] = mom[i] * 0.5;
-    seg.a[3] = (mom[i + 1] - mom[i]) * (inv_h / 6.0);
+    seg.a[1] = (p[i + 1] - p[i]) * inv_h - (m0 * 2.0 + m1) * (h[i] / 6.0);
+    seg.a[2] = m0 * 0.5;
+    seg.a[3] = (m1 - m0) * (inv_h / 6.0);
     // Finite coefficients, and the cubic must reach P_{i+1}: at extreme magnitudes (chord
     // length beyond about 1e150 or below 1e-150) a3 ~ scale/h^3 under- or overflows and it
     // would not; refuse rather than return a curve that misses its own data. Normal fits
