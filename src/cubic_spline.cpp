@@ -94,25 +94,47 @@ LargeVector<Vec<D>> open_moments(const LargeVector<Vec<D>>& p, const LargeVector
   return moments;
 }
 
-/// Moments of the natural spline (M_0 = M_{n-1} = 0), n >= 3: the interior rows above, which
-/// are strictly diagonally dominant (2 (h_{i-1} + h_i) > h_{i-1} + h_i), so elimination
-/// without pivoting is stable in either direction. A dedicated solve because it is the
-/// default and the common case: the off-diagonals are the h_i themselves and the slopes are
-/// formed on the way, and it works in the output itself: M_i goes to segs[i].a[2] (M_0 and
-/// M_m = 0 are not stored; a[2] of segment 0 is set to 0), the pivots to segs[i].a[3][0],
-/// both overwritten by the coefficients afterwards. No other array, so a large fit touches
-/// no memory beyond its result (the general path keeps six arrays).
+/// [HN] eq. (1) coefficients of segment i from the moments M_i = m0, M_{i+1} = m1:
+///   a0 = P_i, a1 = (P_{i+1} - P_i)/h - h (2 M_i + M_{i+1})/6, a2 = M_i/2, a3 = (M_{i+1} - M_i)/(6h).
+/// Returns 1 when the segment fails its check (then the caller finds it again for the
+/// message): the coefficients must be finite and the cubic must reach P_{i+1}. At extreme
+/// magnitudes (chord length beyond about 1e150 or below 1e-150) a3 ~ scale/h^3 under- or
+/// overflows and it would not; such a curve, missing its own data, is refused. Normal fits
+/// meet this to about 1e-15 of the scale (the largest coordinate: no sqrt).
+template <int D>
+unsigned set_coefficients(Segment<D>& seg, const Vec<D>& p0, const Vec<D>& p1, double h, const Vec<D>& m0,
+                          const Vec<D>& m1, double scale) {
+  seg.h = h;
+  seg.a[0] = p0;
+  const double inv_h = 1.0 / h;  // one division per segment
+  seg.a[1] = (p1 - p0) * inv_h - (m0 * 2.0 + m1) * (h / 6.0);
+  seg.a[2] = m0 * 0.5;
+  seg.a[3] = (m1 - m0) * (inv_h / 6.0);
+  const double miss = max_abs(seg.position(h) - p1);
+  const double size = max_abs(seg.a[1]) + max_abs(seg.a[2]) + max_abs(seg.a[3]);
+  return static_cast<unsigned>(!(miss <= 1e-9 * scale)) | static_cast<unsigned>(!(size <= DBL_MAX));
+}
+
+/// The natural spline (M_0 = M_{n-1} = 0), n >= 3: its moments from the interior rows above,
+/// which are strictly diagonally dominant (2 (h_{i-1} + h_i) > h_{i-1} + h_i), so elimination
+/// without pivoting is stable in either direction, then the segments' coefficients. A
+/// dedicated solve because it is the default and the common case: the off-diagonals are the
+/// h_i themselves, the slopes are formed on the way, and it works in the output itself: the
+/// eliminated right-hand sides go to segs[i].a[2], the pivots to segs[i].a[3][0], and the back
+/// substitution writes each segment as soon as both its moments are known. No other array
+/// (the general path keeps six; a compact array of rows measured no faster at 2^20 points).
+/// Returns the segments' check (set_coefficients).
 /// Elimination runs from both ends at once toward the middle row (a twisted factorization):
 /// each direction is a chain of dependent divisions, and two independent chains run in about
 /// the time of one.
 template <int D>
-void natural_moments_in_place(const LargeVector<Vec<D>>& p, const LargeVector<double>& h, std::span<Segment<D>> segs) {
+unsigned fit_natural_in_place(const LargeVector<Vec<D>>& p, const LargeVector<double>& h, std::span<Segment<D>> segs,
+                              double scale) {
   const std::size_t n = p.size();
   const std::size_t last = n - 2, middle = (1 + last) / 2;  // interior knots 1..last
   // The right-hand sides, eliminated, then the moments; and the pivots.
   const auto mom = [&](std::size_t i) -> Vec<D>& { return segs[i].a[2]; };
   const auto pivot = [&](std::size_t i) -> double& { return segs[i].a[3][0]; };
-  mom(0) = Vec<D>{};
   // Slopes of the chords, one division per segment: each chain carries the one it shares
   // with its next row.
   const auto slope = [&](std::size_t i) { return (p[i + 1] - p[i]) * (1.0 / h[i]); };
@@ -166,20 +188,37 @@ void natural_moments_in_place(const LargeVector<Vec<D>>& p, const LargeVector<do
     pivot(i) = d;
     mom(i) = r;
   }
-  for (std::size_t i = 1; i <= last; ++i)
-    if (!(pivot(i) > 0.0) || !std::isfinite(pivot(i)))
-      throw Error(ErrorCode::computation_failed, "the spline system is singular");
-  mom(middle) = mom(middle) * (1.0 / pivot(middle));
+  // Outward from the middle row: M_up from M_{up+1}, M_down from M_{down-1}; segment up and
+  // segment down - 1 then have both their moments. M_0 = M_m = 0 close the two ends.
+  unsigned singular = 0, failed = 0;
+  const auto solved = [&](std::size_t i, const Vec<D>& neighbour_term) {
+    const double d = pivot(i);
+    singular |= static_cast<unsigned>(!(d > 0.0)) | static_cast<unsigned>(!(d <= DBL_MAX));
+    return (mom(i) - neighbour_term) * (1.0 / d);
+  };
+  const auto set = [&](std::size_t i, const Vec<D>& m0, const Vec<D>& m1) {
+    failed |= set_coefficients(segs[i], p[i], p[i + 1], h[i], m0, m1, scale);
+  };
+  const Vec<D> middle_moment = solved(middle, Vec<D>{});
+  Vec<D> above = middle_moment, below = middle_moment;  // M_{up+1} and M_{down-1}
   for (std::size_t up = middle, down = middle; up > 1 || down < last;) {
     if (up > 1) {
       --up;
-      mom(up) = (mom(up) - mom(up + 1) * h[up]) * (1.0 / pivot(up));
+      const Vec<D> moment = solved(up, above * h[up]);
+      set(up, moment, above);
+      above = moment;
     }
     if (down < last) {
       ++down;
-      mom(down) = (mom(down) - mom(down - 1) * h[down - 1]) * (1.0 / pivot(down));
+      const Vec<D> moment = solved(down, below * h[down - 1]);
+      set(down - 1, below, moment);
+      below = moment;
     }
   }
+  set(0, Vec<D>{}, above);
+  set(last, below, Vec<D>{});
+  if (singular) throw Error(ErrorCode::computation_failed, "the spline system is singular");
+  return failed;
 }
 
 /// Moments of a closed curve: p holds the m distinct points and the seam p[m] = p[0].
@@ -217,7 +256,22 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
     throw Error(ErrorCode::invalid_argument, "an additional point makes no sense on a closed (periodic) curve");
   if (clamped && !(all_finite(*opt.start_tangent) && all_finite(*opt.end_tangent)))
     throw Error(ErrorCode::non_finite_input, "end tangents must be finite");
-  check_finite(input);
+  // One pass copies the points and finds their scale and whether all are finite; only a
+  // failure looks again, for the message. Room for the point a run-out or a seam may add.
+  LargeVector<Vec<D>> p;
+  p.reserve(input.size() + 1);
+  p.resize(input.size());
+  double scale = 0.0;
+  unsigned not_finite = 0;
+  for (std::size_t i = 0; i < input.size(); ++i) {
+    p[i] = input[i];
+    for (std::size_t c = 0; c < D; ++c) {
+      const double a = std::fabs(input[i][c]);
+      scale = std::max(scale, a);
+      not_finite |= static_cast<unsigned>(!(a <= DBL_MAX));
+    }
+  }
+  if (not_finite) check_finite(input);
 
   const std::size_t needed = opt.extra == ExtraPoint::last ? 3 : 2;
   if (input.size() < needed)
@@ -228,9 +282,6 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
 
   CubicSpline<D> s;
   s.options_ = opt;
-  LargeVector<Vec<D>> p(input.begin(), input.end());
-  double scale = 0.0;
-  for (const auto& q : p) scale = std::max(scale, max_abs(q));
   // The arc length and curvature work with products of derivatives (|P'|^2, P'.P''), which
   // leave the double range when coordinates leave about 1e-150..1e150 (fuzzing found several
   // ways): refuse such data rather than compute with overflow or subnormal noise.
@@ -247,7 +298,7 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
       throw Error(ErrorCode::too_few_points,
                   "a closed (periodic) curve needs at least 3 distinct points, got " + std::to_string(p.size() - 1));
   }
-  for (const auto& q : p) scale = std::max(scale, max_abs(q));
+  scale = std::max(scale, max_abs(p.back()));  // a reflected run-out point may reach further
 
   const std::size_t m = p.size() - 1;
   // Each loop below computes without branches and collects its failures in a flag, so that
@@ -289,31 +340,12 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
   }
 
   s.segments_.resize(m);
-  // The moments: for the natural spline in the segments themselves (a[2]), else in an array.
-  const bool in_place = !periodic && opt.end == EndCondition::natural && p.size() >= 3;
-  LargeVector<Vec<D>> mom;
-  if (in_place) natural_moments_in_place<D>(p, h, s.segments_);
-  else mom = periodic ? periodic_moments(p, h) : open_moments(p, h, opt);
-  for (std::size_t i = 0; i < m; ++i) {
-    // [HN] eq. (1) coefficients from the moments:
-    //   a0 = P_i, a1 = (P_{i+1} - P_i)/h - h (2 M_i + M_{i+1})/6, a2 = M_i/2, a3 = (M_{i+1} - M_i)/(6h)
-    // In place, M_{i+1} is read from segment i + 1 before that segment's turn (M_m = 0).
-    Segment<D>& seg = s.segments_[i];
-    const Vec<D> m0 = in_place ? seg.a[2] : mom[i];
-    const Vec<D> m1 = in_place ? (i + 1 < m ? s.segments_[i + 1].a[2] : Vec<D>{}) : mom[i + 1];
-    seg.h = h[i];
-    seg.a[0] = p[i];
-    const double inv_h = 1.0 / h[i];  // one division per segment
-    seg.a[1] = (p[i + 1] - p[i]) * inv_h - (m0 * 2.0 + m1) * (h[i] / 6.0);
-    seg.a[2] = m0 * 0.5;
-    seg.a[3] = (m1 - m0) * (inv_h / 6.0);
-    // Finite coefficients, and the cubic must reach P_{i+1}: at extreme magnitudes (chord
-    // length beyond about 1e150 or below 1e-150) a3 ~ scale/h^3 under- or overflows and it
-    // would not; refuse rather than return a curve that misses its own data. Normal fits
-    // meet this to about 1e-15 of the scale (the largest coordinate: no sqrt).
-    const double miss = max_abs(seg.position(h[i]) - p[i + 1]);
-    const double size = max_abs(seg.a[1]) + max_abs(seg.a[2]) + max_abs(seg.a[3]);
-    failed |= static_cast<unsigned>(!(miss <= 1e-9 * scale)) | static_cast<unsigned>(!(size <= DBL_MAX));
+  if (!periodic && opt.end == EndCondition::natural && p.size() >= 3) {
+    failed |= fit_natural_in_place<D>(p, h, s.segments_, scale);
+  } else {
+    const LargeVector<Vec<D>> mom = periodic ? periodic_moments(p, h) : open_moments(p, h, opt);
+    for (std::size_t i = 0; i < m; ++i)
+      failed |= set_coefficients(s.segments_[i], p[i], p[i + 1], h[i], mom[i], mom[i + 1], scale);
   }
   for (std::size_t i = 0; failed && i < m; ++i) {
     const Segment<D>& seg = s.segments_[i];
