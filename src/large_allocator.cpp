@@ -12,7 +12,8 @@
 namespace splinepace::detail {
 namespace {
 
-/// Freed blocks kept for reuse, up to a total of 64 MiB: a block handed back to the system
+/// Freed blocks kept for reuse, up to a total of 256 MiB (a spline of 10^6 points holds about
+/// 100 MiB): a block handed back to the system
 /// comes back as fresh pages that the kernel zeroes on first touch, which for repeated work
 /// (a fit per frame, a benchmark loop) costs more than the work itself. Blocks are reused
 /// at exactly their size. Never destroyed (blocks may be freed during static destruction);
@@ -21,7 +22,7 @@ struct BlockCache {
   std::mutex mutex;
   std::vector<std::pair<void*, std::size_t>> blocks;
   std::size_t bytes = 0;
-  static constexpr std::size_t limit = std::size_t{64} << 20;
+  static constexpr std::size_t limit = std::size_t{256} << 20;
 };
 
 BlockCache& cache() {
@@ -75,3 +76,23 @@ void large_deallocate(void* p, std::size_t bytes) noexcept {
 }
 
 }  // namespace splinepace::detail
+
+namespace splinepace {
+
+std::size_t release_cached_blocks() noexcept {
+  detail::BlockCache& c = detail::cache();
+  std::vector<std::pair<void*, std::size_t>> blocks;
+  {
+    const std::lock_guard lock(c.mutex);
+    blocks.swap(c.blocks);
+    c.bytes = 0;
+  }
+  std::size_t bytes = 0;
+  for (const auto& [p, size] : blocks) {
+    std::free(p);
+    bytes += size;
+  }
+  return bytes;
+}
+
+}  // namespace splinepace

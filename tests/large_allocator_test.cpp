@@ -30,3 +30,17 @@ TEST(LargeAllocator, RefusesAnImpossibleSize) {
   LargeAllocator<double> a;
   EXPECT_THROW((void)a.allocate(static_cast<std::size_t>(-1) / 4), std::bad_alloc);
 }
+
+TEST(LargeAllocator, FreedBlocksAreReusedAndCanBeReleased) {
+  const std::size_t n = 3 * detail::huge_page / sizeof(double);
+  const void* first = nullptr;
+  {
+    LargeVector<double> a(n);
+    first = a.data();
+  }
+  LargeVector<double> b(n);  // the same size again: the block just freed
+  EXPECT_EQ(b.data(), first);
+  LargeVector<double>().swap(b);  // frees b's block into the cache
+  EXPECT_GE(release_cached_blocks(), 3 * detail::huge_page);  // at least that block of 6 MiB
+  EXPECT_EQ(release_cached_blocks(), 0u);
+}

@@ -5,8 +5,9 @@
 // virtual machine (about 9 us measured on the benchmark machine: 40 ns per 16-byte value
 // written), more than computing the value; one 2 MiB page costs about as much as 20 small
 // ones, so a fresh array is filled at about 1 ns per 16 bytes. Freed blocks are kept for
-// reuse (up to 64 MiB in all), so repeated work touches no fresh memory at all. Smaller
-// allocations, and systems without madvise, use plain operator new.
+// reuse (up to 256 MiB in all; release_cached_blocks() hands them back), so repeated work
+// touches no fresh memory at all. Smaller allocations, and systems without madvise, use
+// plain operator new.
 //
 // The library keeps its own large arrays (spline segments, arc-length panels, fast-method
 // pieces) in LargeVector; a caller who keeps millions of samples in memory can do the same
@@ -30,6 +31,10 @@ void large_deallocate(void* p, std::size_t bytes) noexcept;
 inline constexpr std::size_t large_threshold = std::size_t{256} << 10;
 inline constexpr std::size_t huge_page = std::size_t{2} << 20;
 }  // namespace detail
+
+/// Returns the freed large blocks kept for reuse to the system (as malloc_trim does for the
+/// heap); the bytes released.
+std::size_t release_cached_blocks() noexcept;
 
 template <class T>
 struct LargeAllocator {
