@@ -43,13 +43,19 @@ std::array<double, kNodes> interpolate(const std::array<double, kNodes>& u, std:
   for (std::size_t k = 1; k < kNodes; ++k)
     for (std::size_t j = k; j < kNodes; ++j) inv[i++] = u[j] - u[j - k];
   for (double& d : inv) d = 1.0 / d;
+  // The levels fully unrolled (the sizes are constants): straight-line code the processor
+  // overlaps, rather than short loops of varying length.
   i = 0;
+#pragma GCC unroll 16
   for (std::size_t k = 1; k < kNodes; ++k) {
     // Descending j: c[j - 1] is still the previous level's value.
+#pragma GCC unroll 16
     for (std::size_t j = kNodes - 1; j >= k; --j) c[j] = (c[j] - c[j - 1]) * inv[i + (j - k)];
     i += kNodes - k;
   }
+#pragma GCC unroll 16
   for (std::size_t k = kNodes - 1; k-- > 0;)
+#pragma GCC unroll 16
     for (std::size_t j = k; j + 1 < kNodes; ++j) c[j] -= u[k] * c[j + 1];
   return c;
 }
@@ -62,8 +68,9 @@ double horner(const std::array<double, kNodes>& c, double u) {
 
 /// Builds the interpolant of t(s) on [t0, t1] of `seg` (s0 = s(t0), exact) and measures it.
 /// Nodes: Chebyshev–Lobatto points in t, so no inversion is needed; their arc lengths are
-/// running sums of 4-point rules between neighbours (each gap is at most 0.1 of the piece,
-/// and a piece lies in one panel, where that rule is accurate, see arc_length.hpp). The
+/// running sums of 4-point rules over each half of the gaps between neighbours (a half gap
+/// is at most sin(pi / 24) / 2 < 0.07 of the piece, below the 1/8 of a panel where that rule
+/// is as accurate as the panel's, see arc_length.hpp; a piece lies in one panel). The
 /// images in s of Chebyshev points in t are themselves close to Chebyshev points, as the
 /// speed varies little over a piece. Check: midway (in t) between neighbouring nodes, where
 /// an interpolant's error peaks, the exact arc length s* is known the same way; the error
@@ -125,12 +132,17 @@ Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
   for (std::size_t j = 0; j < kNodes; ++j) u[j] = std::clamp((p.s[j] - p.mid) * p.inv_half, -1.0, 1.0);
   u[0] = -1.0, u[kNodes - 1] = 1.0;
   p.coeff = interpolate(u, p.t);
-  std::array<double, kNodes - 1> error{};
-  for (std::size_t j = 0; j + 1 < kNodes; ++j) {
+  std::array<double, kNodes - 1> error{}, delta{}, between{}, speed_sq{};
+  for (std::size_t j = 0; j + 1 < kNodes; ++j) {  // without branches: it vectorizes
     const double t = std::min(std::max(horner(p.coeff, (check_s[j] - p.mid) * p.inv_half), t0), t1);
-    const Vec<D> d = seg.first_derivative(0.5 * (t + check_t[j]));
-    error[j] = std::fabs(t - check_t[j]) * fast_norm(d);
+    between[j] = 0.5 * (t + check_t[j]);
+    delta[j] = std::fabs(t - check_t[j]);
+    const Vec<D> d = seg.first_derivative(between[j]);
+    speed_sq[j] = dot(d, d);
   }
+  for (std::size_t j = 0; j + 1 < kNodes; ++j) error[j] = delta[j] * std::sqrt(speed_sq[j]);
+  if (!squares_in_range)
+    for (std::size_t j = 0; j + 1 < kNodes; ++j) error[j] = delta[j] * norm(seg.first_derivative(between[j]));
   p.error = 0.0;
   unsigned finite = 1;
   for (const double e : error) {
@@ -148,14 +160,21 @@ FastInverse<D>::FastInverse(const ArcLengthTable<D>& table, double tolerance) : 
   if (!(tolerance > 0.0 && std::isfinite(tolerance)))
     throw Error(ErrorCode::invalid_argument, "fast method tolerance " + std::to_string(tolerance) + " must be > 0");
   const std::size_t panels = table.first_panel(table.spline().path_segment_count());
-  start_.reserve(panels);
+  // About one piece per panel at the usual tolerances: room for that and a tenth more, so
+  // the arrays are not copied as they grow.
+  const std::size_t room = panels + panels / 10 + 16;
+  start_.reserve(room);
+  mid_.reserve(room);
+  inv_half_.reserve(room);
+  segment_.reserve(room);
+  coeff_.reserve(room);
   for (std::size_t p = 0; p < panels; ++p) {
     const std::size_t segment = table.panel_segment(p);
     const Segment<D>& seg = table.spline().segments()[segment];
     const double t0 = table.panel_start(p), t1 = table.panel_end(p), s0 = table.panel_length(p);
     if (!(table.panel_end_length(p) > s0)) continue;  // an empty panel (a zero-length stretch) holds no target
     // One trial over the whole panel; its measured error tells how many equal parts (in t)
-    // will meet the tolerance: a degree-15 interpolant's error scales as the 16th power of
+    // will meet the tolerance: a degree-12 interpolant's error scales as the 13th power of
     // the width, so split at once into that many parts, plus one for safety (the
     // coefficients' decay, seen through the error it leaves), rather than halving.
     const Trial whole = build_trial(seg, t0, t1, s0);

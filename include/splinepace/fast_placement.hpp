@@ -2,18 +2,18 @@
 // polynomial in s, with an error bound that is checked at build time; then placing a sample is
 // one polynomial and one cubic evaluation, with no root finding.
 //
-// Build, about 1 us per segment at the default tolerance. A piece lies in one arc-length panel
+// Build, about 2 us per segment at the default tolerance. A piece lies in one arc-length panel
 // (arc_length.hpp: the speed is smooth on it, so t(s) is too). On a piece [t0, t1], t(s) is
-// interpolated at the images of the 16 Chebyshev–Lobatto points in t: their arc lengths are
+// interpolated at the images of the 13 Chebyshev–Lobatto points in t: their arc lengths are
 // running sums of short 4-point rules, so no inversion is needed, and they lie close to
-// Chebyshev points in s. The interpolant (degree 15) is kept in the power basis of
+// Chebyshev points in s. The interpolant (degree 12) is kept in the power basis of
 // u = (2 s - s0 - s1)/(s1 - s0) in [-1, 1] (two cache lines per piece, Horner's rule). Its
 // error is then measured, not assumed: midway between neighbouring nodes (where an
 // interpolant's error peaks) the exact arc length of the approximated parameter is compared
 // with the requested one; the piece's bound is twice the largest measured error. Pieces are
 // chosen from a first trial over the whole panel: its error, which the decay of the
 // coefficients leaves, predicts how many equal parts meet the tolerance (the error scales as
-// the 16th power of the width); a part that still fails is halved.
+// the 13th power of the width); a part that still fails is halved.
 //
 // The tolerance is absolute, in arc length: for M samples over length L at 1e-6 of the ideal
 // step, 1e-6 L/(M - 1). error_bound() reports the largest bound over all pieces.
@@ -29,8 +29,9 @@
 
 namespace splinepace {
 
-/// Coefficients per piece of FastInverse (degree 15).
-inline constexpr std::size_t fast_inverse_terms = 16;
+/// Coefficients per piece of FastInverse (degree 12: at 1e-6 of the step nearly every panel is
+/// one piece, and a degree-12 piece builds faster than a degree-15 one; measured 12 to 15).
+inline constexpr std::size_t fast_inverse_terms = 13;
 
 template <int D>
 class FastInverse {
