@@ -5,3 +5,6 @@ find_package(GSL REQUIRED)
 add_executable(splinepace_bench fit_bench.cpp place_bench.cpp baselines_bench.cpp)
 target_link_libraries(splinepace_bench PRIVATE splinepace benchmark::benchmark_main Boost::headers GSL::gsl
                                                splinepace_warnings)
+# The same random walk as a CSV file, for timing the command from outside (scripts/end-to-end).
+add_executable(splinepace_walk write_walk.cpp)
+target_link_libraries(splinepace_walk PRIVATE splinepace benchmark::benchmark splinepace_warnings)
