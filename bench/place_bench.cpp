@@ -27,7 +27,8 @@ BENCHMARK(BM_PlaceUniformExact)
     ->Args({10000, 1000000})
     ->Args({10000, 100000})
     ->Args({10000, 10000})
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
 
 // The exact method in batches (place_exact_sorted: per-panel seeds, independent samples).
 static void BM_PlaceUniformExactSorted(benchmark::State& state) {
@@ -50,7 +51,8 @@ BENCHMARK(BM_PlaceUniformExactSorted)
     ->Args({10000, 1000000})
     ->Args({10000, 100000})
     ->Args({10000, 10000})
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
 
 // The fast method at 1e-6 of the ideal step: the build, then the placement.
 static void BM_PlaceUniformFast(benchmark::State& state) {
@@ -82,8 +84,9 @@ static void BM_FastBuild(benchmark::State& state) {
   state.counters["ns_per_segment"] = benchmark::Counter(static_cast<double>(state.range(0) - 1),
                                                         benchmark::Counter::kIsIterationInvariantRate |
                                                             benchmark::Counter::kInvert);
+  state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_FastBuild)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastBuild)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN);
 
 // The fast method's batch form: targets placed piece by piece into a reused buffer.
 static void BM_PlaceUniformFastBatch(benchmark::State& state) {

@@ -76,6 +76,14 @@ double horner(const std::array<double, kNodes>& c, double u) {
 /// an interpolant's error peaks, the exact arc length s* is known the same way; the error
 /// there is |s(t(s*)) - s*| = |integral of the speed from t* to t(s*)|, the speed taken at the
 /// middle of that tiny interval (exact to third order in it).
+/// What rounding alone leaves in a piece's measured error: a few ulps of the arc length and of
+/// the parameter (times the mean speed). A tolerance below it cannot be met by splitting, and
+/// splitting for it would never end.
+double rounding_floor(double t0, double t1, double s0, double s1) {
+  const double speed = (s1 - s0) / (t1 - t0);
+  return 32.0 * DBL_EPSILON * std::max({std::fabs(s0), std::fabs(s1), std::max(std::fabs(t0), std::fabs(t1)) * speed});
+}
+
 template <int D>
 Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
   const auto& x = lobatto();
@@ -127,29 +135,52 @@ Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
   const double s1 = p.s[kNodes - 1];
   p.mid = 0.5 * (s0 + s1);
   const double half = 0.5 * (s1 - s0);
+  if (!(half > 0.0 && half <= DBL_MAX)) {
+    // No width in s at double precision (a stretch shorter than an ulp of the arc length,
+    // found by fuzzing at coordinates near 1e150): no target falls inside it. One constant.
+    p.inv_half = 0.0;
+    p.coeff = {};
+    p.coeff[0] = 0.5 * (t0 + t1);
+    p.error = 0.0;
+    return p;
+  }
   p.inv_half = 1.0 / half;
   std::array<double, kNodes> u{};
   for (std::size_t j = 0; j < kNodes; ++j) u[j] = std::clamp((p.s[j] - p.mid) * p.inv_half, -1.0, 1.0);
   u[0] = -1.0, u[kNodes - 1] = 1.0;
+  // The measured error of coefficients c: the largest over the check points, infinite when
+  // any is not finite.
+  const auto measure = [&](const std::array<double, kNodes>& c) {
+    std::array<double, kNodes - 1> error{}, delta{}, between{}, speed_sq{};
+    for (std::size_t j = 0; j + 1 < kNodes; ++j) {  // without branches: it vectorizes
+      const double t = std::min(std::max(horner(c, (check_s[j] - p.mid) * p.inv_half), t0), t1);
+      between[j] = 0.5 * (t + check_t[j]);
+      delta[j] = std::fabs(t - check_t[j]);
+      const Vec<D> d = seg.first_derivative(between[j]);
+      speed_sq[j] = dot(d, d);
+    }
+    for (std::size_t j = 0; j + 1 < kNodes; ++j) error[j] = delta[j] * std::sqrt(speed_sq[j]);
+    if (!squares_in_range)
+      for (std::size_t j = 0; j + 1 < kNodes; ++j) error[j] = delta[j] * norm(seg.first_derivative(between[j]));
+    double worst = 0.0;
+    unsigned finite = 1;
+    for (const double e : error) {
+      worst = std::max(worst, e);
+      finite &= static_cast<unsigned>(e <= DBL_MAX);
+    }
+    return finite ? worst : INFINITY;
+  };
   p.coeff = interpolate(u, p.t);
-  std::array<double, kNodes - 1> error{}, delta{}, between{}, speed_sq{};
-  for (std::size_t j = 0; j + 1 < kNodes; ++j) {  // without branches: it vectorizes
-    const double t = std::min(std::max(horner(p.coeff, (check_s[j] - p.mid) * p.inv_half), t0), t1);
-    between[j] = 0.5 * (t + check_t[j]);
-    delta[j] = std::fabs(t - check_t[j]);
-    const Vec<D> d = seg.first_derivative(between[j]);
-    speed_sq[j] = dot(d, d);
+  p.error = measure(p.coeff);
+  if (!(p.error <= DBL_MAX)) {
+    // Nodes that crowd together in s (the speed vanishes at an end: a cusp, a path turning
+    // back) leave no usable interpolant: the chord t(s) linear in s instead, measured the
+    // same way; halving then shrinks it with the piece.
+    p.coeff = {};
+    p.coeff[0] = 0.5 * (t0 + t1);
+    p.coeff[1] = 0.5 * (t1 - t0);
+    p.error = measure(p.coeff);
   }
-  for (std::size_t j = 0; j + 1 < kNodes; ++j) error[j] = delta[j] * std::sqrt(speed_sq[j]);
-  if (!squares_in_range)
-    for (std::size_t j = 0; j + 1 < kNodes; ++j) error[j] = delta[j] * norm(seg.first_derivative(between[j]));
-  p.error = 0.0;
-  unsigned finite = 1;
-  for (const double e : error) {
-    p.error = std::max(p.error, e);
-    finite &= static_cast<unsigned>(e <= DBL_MAX);
-  }
-  if (!finite) p.error = INFINITY;  // NaN or overflow: such a piece never passes
   return p;
 }
 
@@ -163,6 +194,7 @@ FastInverse<D>::FastInverse(const ArcLengthTable<D>& table, double tolerance) : 
   // About one piece per panel at the usual tolerances: room for that and a tenth more, so
   // the arrays are not copied as they grow.
   const std::size_t room = panels + panels / 10 + 16;
+  piece_budget_ = 64 * panels + 4096;
   start_.reserve(room);
   mid_.reserve(room);
   inv_half_.reserve(room);
@@ -178,7 +210,7 @@ FastInverse<D>::FastInverse(const ArcLengthTable<D>& table, double tolerance) : 
     // the width, so split at once into that many parts, plus one for safety (the
     // coefficients' decay, seen through the error it leaves), rather than halving.
     const Trial whole = build_trial(seg, t0, t1, s0);
-    if (whole.error <= 0.5 * tolerance_) {
+    if (2.0 * whole.error <= std::max(tolerance_, rounding_floor(t0, t1, s0, whole.s[kNodes - 1]))) {
       add_piece(segment, whole.s[0], whole.mid, whole.inv_half, whole.coeff, whole.error);
       continue;
     }
@@ -211,8 +243,12 @@ double FastInverse<D>::build_piece(std::size_t segment, double t0, double t1, do
   const Segment<D>& seg = table_->spline().segments()[segment];
   const Trial p = build_trial(seg, t0, t1, s0);
   const double s1 = p.s[kNodes - 1];
-  // Below 64 ulps of s a piece cannot get more accurate: keep it (its bound says so).
-  if (!(2.0 * p.error <= tolerance_) && depth < 40 && s1 - s0 > 64.0 * DBL_EPSILON * std::max(std::fabs(s1), 1.0)) {
+  // A piece within the tolerance, or within what rounding leaves, or too short to split
+  // further (64 ulps of s), is kept; its bound says what it reached. A piece budget bounds
+  // pathological input (a speed that vanishes, where t(s) has a branch point).
+  const bool met = 2.0 * p.error <= std::max(tolerance_, rounding_floor(t0, t1, s0, s1));
+  if (!met && depth < 40 && start_.size() < piece_budget_ &&
+      s1 - s0 > 64.0 * DBL_EPSILON * std::max(std::fabs(s1), 1.0)) {
     const double tm = 0.5 * (t0 + t1);
     return build_piece(segment, tm, t1, build_piece(segment, t0, tm, s0, depth + 1), depth + 1);
   }

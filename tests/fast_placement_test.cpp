@@ -59,6 +59,30 @@ TEST(FastPlacement, FigureEightAndOptions) {
   check(fit_cubic_spline<2>(test::figure8(), o), 1000, 1e-6);
 }
 
+// A tolerance below rounding (1e-12 of the step is a fraction of an ulp of L here), on curves
+// whose speed vanishes (a cusp, a straight path turning back): the build stops at what
+// rounding allows instead of splitting without end, and its bound still holds.
+TEST(FastPlacement, UnreachableTolerancesStopAtRounding) {
+  const std::vector<Vec2> cusp{{{0, 0}}, {{1, 1}}, {{0, 0.0001}}, {{-1, 1}}};
+  const std::vector<Vec2> back{{{0, 0}}, {{1, 0}}, {{0.5, 0}}, {{2, 0}}};
+  for (const auto& points : {cusp, back}) {
+    const auto spline = fit_cubic_spline<2>(points, {});
+    const ArcLengthTable<2> table(spline);
+    const double L = table.path_length(), step = L / 10000;
+    const FastInverse<2> inverse(table, 1e-12 * step);
+    EXPECT_LT(inverse.piece_count(), 64 * table.panel_count() + 4096);
+    EXPECT_TRUE(std::isfinite(inverse.error_bound()));
+    EXPECT_LT(inverse.error_bound(), 1e-6 * step);  // far beyond the request, yet close to rounding
+    FastPlacer<2> placer(inverse);
+    double worst = 0.0;
+    for (std::size_t k = 1; k <= 10001; ++k) {
+      const Sample<2> s = placer.place(uniform_target(k, 10001, L));
+      worst = std::max(worst, std::fabs(table.length_at(SegmentParam{s.segment, s.t}) - s.target));
+    }
+    EXPECT_LE(worst, inverse.error_bound() + 8 * DBL_EPSILON * L);
+  }
+}
+
 TEST(FastPlacement, RejectsBadTolerancesAndTargets) {
   const auto spline = fit_cubic_spline<2>(test::figure8(), {});
   const ArcLengthTable<2> table(spline);

@@ -16,7 +16,9 @@
 // the 13th power of the width); a part that still fails is halved.
 //
 // The tolerance is absolute, in arc length: for M samples over length L at 1e-6 of the ideal
-// step, 1e-6 L/(M - 1). error_bound() reports the largest bound over all pieces.
+// step, 1e-6 L/(M - 1). error_bound() reports the largest bound over all pieces. A tolerance
+// below what rounding leaves (about 32 ulps of the arc length) is not met: pieces stop
+// splitting there, and error_bound() says what was reached.
 #pragma once
 
 #include <array>
@@ -75,6 +77,7 @@ class FastInverse {
   const ArcLengthTable<D>* table_;
   double tolerance_;
   double bound_ = 0.0;
+  std::size_t piece_budget_ = 0;  // pieces beyond which none is split further
   double end_ = 0.0;
   LargeVector<double> start_, mid_, inv_half_;
   LargeVector<std::size_t> segment_;

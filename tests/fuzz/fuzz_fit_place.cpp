@@ -1,6 +1,7 @@
 // Fit and place with arbitrary numbers and options: every sample that comes out is finite,
-// on the path, in order, and the last is P_n; the paper's method and the curvature rule either
-// work or throw splinepace::Error.
+// on the path, in order, and the last is P_n; the fast method's bound is finite and holds; the
+// paper's method and the curvature rule either work or throw splinepace::Error.
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -38,6 +39,21 @@ FUZZ_TARGET(fit_place) {
       fuzz::require(std::fabs(s - samples[k].target) <= 1e-9 * L, "sample off its target");
     }
     fuzz::require(samples.back().point == spline.path_end_point(), "last sample is not P_n");
+    // The fast method at a tolerance from 1 down to 1e-14 of the step (the top bits of the
+    // options byte): its build ends, its bound is finite and holds at every sample.
+    {
+      const double step = L / static_cast<double>(count - 1);
+      const FastInverse<2> inverse(table, std::pow(10.0, -2.0 * ((o / 36) % 8)) * step);
+      fuzz::require(std::isfinite(inverse.error_bound()), "fast bound not finite");
+      fuzz::require(inverse.piece_count() <= 64 * table.panel_count() + 4096 + 64, "fast pieces without end");
+      FastPlacer<2> placer(inverse);
+      for (std::size_t k = 1; k <= count; ++k) {
+        const Sample<2> f = placer.place(uniform_target(k, count, L));
+        const double s = table.length_at(SegmentParam{f.segment, f.t});
+        fuzz::require(all_finite(f.point), "fast sample not finite");
+        fuzz::require(std::fabs(s - f.target) <= inverse.error_bound() + 8 * DBL_EPSILON * L, "fast bound broken");
+      }
+    }
     try {
       const PaperResult p = place_paper(table, uniform_positions(count));
       for (const auto& s : p.samples) fuzz::require(all_finite(s.point), "paper sample not finite");
