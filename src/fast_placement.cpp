@@ -89,7 +89,7 @@ Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
   const auto& x = lobatto();
   Trial p{};
   const double mt = 0.5 * (t0 + t1), ht = 0.5 * (t1 - t0);
-  std::array<double, kNodes - 1> check_t{}, check_s{};
+  std::array<double, kNodes - 1> check_t, check_s;  // every entry written below (no zeroing: it shows in the build time)
   p.t[0] = t0;
   p.s[0] = s0;
   for (std::size_t j = 1; j < kNodes; ++j) {
@@ -101,14 +101,14 @@ Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
   constexpr std::size_t gaps = 2 * (kNodes - 1);
   constexpr auto xi = GaussLegendre4::node;
   constexpr auto wt = GaussLegendre4::weight;
-  std::array<double, gaps> from{}, half_gap{};
+  std::array<double, gaps> from, half_gap;
   for (std::size_t j = 0; j + 1 < kNodes; ++j) {
     from[2 * j] = p.t[j];
     half_gap[2 * j] = 0.5 * (check_t[j] - p.t[j]);
     from[2 * j + 1] = check_t[j];
     half_gap[2 * j + 1] = 0.5 * (p.t[j + 1] - check_t[j]);
   }
-  std::array<double, 4 * gaps> speed{};
+  std::array<double, 4 * gaps> speed;
   for (std::size_t g = 0; g < gaps; ++g)
     for (std::size_t q = 0; q < 4; ++q) {
       const double t = from[g] + half_gap[g] * (1.0 + xi[q]);
@@ -145,13 +145,13 @@ Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
     return p;
   }
   p.inv_half = 1.0 / half;
-  std::array<double, kNodes> u{};
+  std::array<double, kNodes> u;
   for (std::size_t j = 0; j < kNodes; ++j) u[j] = std::clamp((p.s[j] - p.mid) * p.inv_half, -1.0, 1.0);
   u[0] = -1.0, u[kNodes - 1] = 1.0;
   // The measured error of coefficients c: the largest over the check points, infinite when
   // any is not finite.
   const auto measure = [&](const std::array<double, kNodes>& c) {
-    std::array<double, kNodes - 1> error{}, delta{}, between{}, speed_sq{};
+    std::array<double, kNodes - 1> error, delta, between, speed_sq;
     for (std::size_t j = 0; j + 1 < kNodes; ++j) {  // without branches: it vectorizes
       const double t = std::min(std::max(horner(c, (check_s[j] - p.mid) * p.inv_half), t0), t1);
       between[j] = 0.5 * (t + check_t[j]);
@@ -170,12 +170,22 @@ Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
     }
     return finite ? worst : INFINITY;
   };
-  p.coeff = interpolate(u, p.t);
-  p.error = measure(p.coeff);
-  if (!(p.error <= DBL_MAX)) {
-    // Nodes that crowd together in s (the speed vanishes at an end: a cusp, a path turning
-    // back) leave no usable interpolant: the chord t(s) linear in s instead, measured the
-    // same way; halving then shrinks it with the piece.
+  // Where the speed varies more than sixteenfold over the piece (it vanishes at or near an
+  // end: a cusp, a path turning back, where t(s) has a branch point), the nodes crowd together
+  // in s and the interpolant may swing between the check points: the chord t(s) linear in s
+  // instead, measured the same way (it stays between the nodes); halving shrinks it with the
+  // piece. So also where the interpolant is not finite.
+  double slowest = INFINITY, fastest = 0.0;
+  for (const double v : speed) {
+    slowest = std::min(slowest, v);
+    fastest = std::max(fastest, v);
+  }
+  const bool crowded = !(fastest <= 16.0 * slowest);
+  if (!crowded) {
+    p.coeff = interpolate(u, p.t);
+    p.error = measure(p.coeff);
+  }
+  if (crowded || !(p.error <= DBL_MAX)) {
     p.coeff = {};
     p.coeff[0] = 0.5 * (t0 + t1);
     p.coeff[1] = 0.5 * (t1 - t0);
@@ -200,6 +210,7 @@ FastInverse<D>::FastInverse(const ArcLengthTable<D>& table, double tolerance) : 
   inv_half_.reserve(room);
   segment_.reserve(room);
   coeff_.reserve(room);
+  range_.reserve(room);
   for (std::size_t p = 0; p < panels; ++p) {
     const std::size_t segment = table.panel_segment(p);
     const Segment<D>& seg = table.spline().segments()[segment];
@@ -211,7 +222,7 @@ FastInverse<D>::FastInverse(const ArcLengthTable<D>& table, double tolerance) : 
     // coefficients' decay, seen through the error it leaves), rather than halving.
     const Trial whole = build_trial(seg, t0, t1, s0);
     if (2.0 * whole.error <= std::max(tolerance_, rounding_floor(t0, t1, s0, whole.s[kNodes - 1]))) {
-      add_piece(segment, whole.s[0], whole.mid, whole.inv_half, whole.coeff, whole.error);
+      add_piece(segment, t0, t1, whole.s[0], whole.mid, whole.inv_half, whole.coeff, whole.error);
       continue;
     }
     const double predicted = std::ceil(std::pow(2.0 * whole.error / tolerance_, 1.0 / kNodes)) + 1.0;
@@ -226,7 +237,7 @@ FastInverse<D>::FastInverse(const ArcLengthTable<D>& table, double tolerance) : 
 }
 
 template <int D>
-void FastInverse<D>::add_piece(std::size_t segment, double start, double mid, double inv_half,
+void FastInverse<D>::add_piece(std::size_t segment, double t0, double t1, double start, double mid, double inv_half,
                                const std::array<double, fast_inverse_terms>& coeff, double error) {
   // The bound: twice the largest error measured (the peaks lie near, not exactly at, the
   // check points).
@@ -236,6 +247,7 @@ void FastInverse<D>::add_piece(std::size_t segment, double start, double mid, do
   inv_half_.push_back(inv_half);
   segment_.push_back(segment);
   coeff_.push_back(coeff);
+  range_.push_back({t0, t1});
 }
 
 template <int D>
@@ -252,7 +264,7 @@ double FastInverse<D>::build_piece(std::size_t segment, double t0, double t1, do
     const double tm = 0.5 * (t0 + t1);
     return build_piece(segment, tm, t1, build_piece(segment, t0, tm, s0, depth + 1), depth + 1);
   }
-  add_piece(segment, s0, p.mid, p.inv_half, p.coeff, p.error);
+  add_piece(segment, t0, t1, s0, p.mid, p.inv_half, p.coeff, p.error);
   return s1;
 }
 
@@ -283,7 +295,8 @@ void FastInverse<D>::place_sorted(std::span<const double> targets, std::span<Sam
       ++last;
     }
     const Segment<D>& seg = spline.segments()[segment_[p]];
-    const double m = mid_[p], ih = inv_half_[p], knot = spline.knots()[segment_[p]], h = seg.h;
+    const double m = mid_[p], ih = inv_half_[p], knot = spline.knots()[segment_[p]];
+    const double lo = range_[p][0], hi = range_[p][1];  // the piece's parameters, as measured
     const double* c = coeff_[p].data();
     // The parameters first, in blocks, in a loop that vectorizes (one polynomial per lane);
     // then the samples.
@@ -295,7 +308,7 @@ void FastInverse<D>::place_sorted(std::span<const double> targets, std::span<Sam
         const double u = (targets[first + j] - m) * ih;
         double t = c[fast_inverse_terms - 1];
         for (std::size_t i = fast_inverse_terms - 1; i-- > 0;) t = t * u + c[i];
-        param[j] = std::min(std::max(t, 0.0), h);
+        param[j] = std::min(std::max(t, lo), hi);
       }
       for (std::size_t j = 0; j < count; ++j) {
         const double t = param[j], target = targets[first + j];
@@ -334,7 +347,7 @@ Sample<D> FastPlacer<D>::place(double target) {
   piece_ = p;
   const std::size_t i = f.segment(p);
   const Segment<D>& seg = spline.segments()[i];
-  const double t = std::clamp(f.param(p, target), 0.0, seg.h);
+  const double t = f.param(p, target);
   return {i, t, spline.knots()[i] + t, seg.position(t), target, target};
 }
 

@@ -50,13 +50,14 @@ class FastInverse {
 
   /// The piece holding arc length s (the last for the path length).
   std::size_t piece_of(double s) const;
-  /// t(s) on piece p (the caller guarantees s lies in it).
+  /// t(s) on piece p (the caller guarantees s lies in it), within the piece's parameter
+  /// range (as the build measured it).
   double param(std::size_t p, double s) const {
     const double u = (s - mid_[p]) * inv_half_[p];
     const double* c = coeff_[p].data();
     double r = c[fast_inverse_terms - 1];
     for (std::size_t i = fast_inverse_terms - 1; i-- > 0;) r = r * u + c[i];
-    return r;
+    return std::min(std::max(r, range_[p][0]), range_[p][1]);
   }
   std::size_t segment(std::size_t p) const { return segment_[p]; }
   /// Places non-decreasing targets into `out` (same size) piece by piece: the inner loop over
@@ -71,7 +72,7 @@ class FastInverse {
   /// Builds [t0, t1] of a segment (s0 = s(t0)), halving until the tolerance is met; returns
   /// the arc length at t1.
   double build_piece(std::size_t segment, double t0, double t1, double s0, int depth);
-  void add_piece(std::size_t segment, double start, double mid, double inv_half,
+  void add_piece(std::size_t segment, double t0, double t1, double start, double mid, double inv_half,
                  const std::array<double, fast_inverse_terms>& coeff, double error);
 
   const ArcLengthTable<D>* table_;
@@ -82,6 +83,7 @@ class FastInverse {
   LargeVector<double> start_, mid_, inv_half_;
   LargeVector<std::size_t> segment_;
   LargeVector<std::array<double, fast_inverse_terms>> coeff_;
+  LargeVector<std::array<double, 2>> range_;  // each piece's [t0, t1]
 };
 
 /// Places targets with a FastInverse, marching through its pieces; s in the result is the
