@@ -93,7 +93,7 @@ struct SegmentPanels {
         rough += pieces[k];
       }
       const std::size_t before = starts.size();
-      PanelBuilder<D> builder{seg, 1e-14 * rough, starts, lengths, before};
+      PanelBuilder<D> builder{seg, arc_length_relative_accuracy * rough, starts, lengths, before};
       for (std::size_t k = 0; k + 1 < n_cuts; ++k) builder.adapt(cuts[k], cuts[k + 1], pieces[k], 0);
       count.push_back(starts.size() - before);
     }

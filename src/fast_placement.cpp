@@ -221,7 +221,8 @@ FastInverse<D>::FastInverse(const ArcLengthTable<D>& table, double tolerance) : 
     // the width, so split at once into that many parts, plus one for safety (the
     // coefficients' decay, seen through the error it leaves), rather than halving.
     const Trial whole = build_trial(seg, t0, t1, s0);
-    if (2.0 * whole.error <= std::max(tolerance_, rounding_floor(t0, t1, s0, whole.s[kNodes - 1]))) {
+    if (piece_bound(segment, whole.error) <= tolerance_ ||
+        2.0 * whole.error <= rounding_floor(t0, t1, s0, whole.s[kNodes - 1])) {
       add_piece(segment, t0, t1, whole.s[0], whole.mid, whole.inv_half, whole.coeff, whole.error);
       continue;
     }
@@ -239,9 +240,7 @@ FastInverse<D>::FastInverse(const ArcLengthTable<D>& table, double tolerance) : 
 template <int D>
 void FastInverse<D>::add_piece(std::size_t segment, double t0, double t1, double start, double mid, double inv_half,
                                const std::array<double, fast_inverse_terms>& coeff, double error) {
-  // The bound: twice the largest error measured (the peaks lie near, not exactly at, the
-  // check points).
-  bound_ = std::max(bound_, 2.0 * error);
+  bound_ = std::max(bound_, piece_bound(segment, error));
   start_.push_back(start);
   mid_.push_back(mid);
   inv_half_.push_back(inv_half);
@@ -258,7 +257,7 @@ double FastInverse<D>::build_piece(std::size_t segment, double t0, double t1, do
   // A piece within the tolerance, or within what rounding leaves, or too short to split
   // further (64 ulps of s), is kept; its bound says what it reached. A piece budget bounds
   // pathological input (a speed that vanishes, where t(s) has a branch point).
-  const bool met = 2.0 * p.error <= std::max(tolerance_, rounding_floor(t0, t1, s0, s1));
+  const bool met = piece_bound(segment, p.error) <= tolerance_ || 2.0 * p.error <= rounding_floor(t0, t1, s0, s1);
   if (!met && depth < 40 && start_.size() < piece_budget_ &&
       s1 - s0 > 64.0 * DBL_EPSILON * std::max(std::fabs(s1), 1.0)) {
     const double tm = 0.5 * (t0 + t1);

@@ -30,6 +30,9 @@
 
 namespace splinepace {
 
+/// The accuracy panels are built to, relative to their segment's length (see above).
+inline constexpr double arc_length_relative_accuracy = 1e-14;
+
 /// The 8-point Gauss–Legendre rule on [-1, 1] (nodes ascending; exact for degree 15).
 struct GaussLegendre8 {
   static constexpr std::array<double, 8> node{

@@ -10,7 +10,8 @@
 // u = (2 s - s0 - s1)/(s1 - s0) in [-1, 1] (two cache lines per piece, Horner's rule). Its
 // error is then measured, not assumed: midway between neighbouring nodes (where an
 // interpolant's error peaks) the exact arc length of the approximated parameter is compared
-// with the requested one; the piece's bound is twice the largest measured error. Pieces are
+// with the requested one; the piece's bound is twice the largest measured error, plus eight
+// times the accuracy of the arc lengths themselves (1e-14 of the segment's length). Pieces are
 // chosen from a first trial over the whole panel: its error, which the decay of the
 // coefficients leaves, predicts how many equal parts meet the tolerance (the error scales as
 // the 13th power of the width); a part that still fails is halved.
@@ -72,6 +73,14 @@ class FastInverse {
   /// Builds [t0, t1] of a segment (s0 = s(t0)), halving until the tolerance is met; returns
   /// the arc length at t1.
   double build_piece(std::size_t segment, double t0, double t1, double s0, int depth);
+  /// A piece's bound from its measured error: twice that (the peaks lie near, not at, the
+  /// check points) plus eight times the accuracy of the arc lengths it was measured with (the
+  /// table's, relative to the segment's length: the build's sums of 4-point rules and the
+  /// table's 8-point rule, each about that accurate, were seen to differ by up to four times
+  /// it on extreme curves found by fuzzing).
+  double piece_bound(std::size_t segment, double error) const {
+    return 2.0 * error + 8.0 * arc_length_relative_accuracy * table_->segment_length(segment);
+  }
   void add_piece(std::size_t segment, double t0, double t1, double start, double mid, double inv_half,
                  const std::array<double, fast_inverse_terms>& coeff, double error);
 
