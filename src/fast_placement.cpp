@@ -73,7 +73,8 @@ double horner(const std::array<double, kNodes>& c, double u) {
 /// is as accurate as the panel's, see arc_length.hpp; a piece lies in one panel). The
 /// images in s of Chebyshev points in t are themselves close to Chebyshev points, as the
 /// speed varies little over a piece. Check: midway (in t) between neighbouring nodes, where
-/// an interpolant's error peaks, the exact arc length s* is known the same way; the error
+/// an interpolant's error peaks, in half of the gaps (below), the exact arc length s* is
+/// known the same way; the error
 /// there is |s(t(s*)) - s*| = |integral of the speed from t* to t(s*)|, the speed taken at the
 /// middle of that tiny interval (exact to third order in it).
 /// What rounding alone leaves in a piece's measured error: a few ulps of the arc length and of
@@ -89,27 +90,34 @@ Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
   const auto& x = lobatto();
   Trial p{};
   const double mt = 0.5 * (t0 + t1), ht = 0.5 * (t1 - t0);
-  std::array<double, kNodes - 1> check_t, check_s;  // every entry written below (no zeroing: it shows in the build time)
+  // Checks in half of the gaps, one of each pair mirrored about the middle (the gaps' error
+  // peaks, those of the Chebyshev–Lobatto nodal polynomial, come in equal pairs and are
+  // largest in the middle): gaps 1, 3, 5 and their mirrors 6, 8, 10 for 13 nodes.
+  constexpr std::size_t gaps = kNodes - 1, checks = gaps / 2;
+  constexpr auto checked = [](std::size_t j) { return std::min(j, gaps - 1 - j) % 2 == 1; };
+  std::array<double, checks> check_t, check_s;  // every entry written below (no zeroing: it shows in the build time)
   p.t[0] = t0;
   p.s[0] = s0;
-  for (std::size_t j = 1; j < kNodes; ++j) {
-    p.t[j] = j + 1 == kNodes ? t1 : mt + ht * x[j];
-    check_t[j - 1] = 0.5 * (p.t[j - 1] + p.t[j]);
-  }
-  // The 4-point rule on each half gap: all 4 (2 n - 2) squared speeds, then their roots, in
-  // loops without branches (they vectorize), then the sums.
-  constexpr std::size_t gaps = 2 * (kNodes - 1);
+  for (std::size_t j = 1; j < kNodes; ++j) p.t[j] = j + 1 == kNodes ? t1 : mt + ht * x[j];
+  // The 4-point rule on each unchecked gap (at most 0.121 of the piece for 13 nodes) and on
+  // each half of a checked one: all squared speeds, then their roots, in loops without
+  // branches (they vectorize), then the sums.
+  constexpr std::size_t intervals = gaps + checks;
   constexpr auto xi = GaussLegendre4::node;
   constexpr auto wt = GaussLegendre4::weight;
-  std::array<double, gaps> from, half_gap;
-  for (std::size_t j = 0; j + 1 < kNodes; ++j) {
-    from[2 * j] = p.t[j];
-    half_gap[2 * j] = 0.5 * (check_t[j] - p.t[j]);
-    from[2 * j + 1] = check_t[j];
-    half_gap[2 * j + 1] = 0.5 * (p.t[j + 1] - check_t[j]);
+  std::array<double, intervals> from, half_gap;
+  for (std::size_t j = 0, i = 0, c = 0; j < gaps; ++j) {
+    if (checked(j)) {
+      check_t[c] = 0.5 * (p.t[j] + p.t[j + 1]);
+      from[i] = p.t[j], half_gap[i++] = 0.5 * (check_t[c] - p.t[j]);
+      from[i] = check_t[c], half_gap[i++] = 0.5 * (p.t[j + 1] - check_t[c]);
+      ++c;
+    } else {
+      from[i] = p.t[j], half_gap[i++] = 0.5 * (p.t[j + 1] - p.t[j]);
+    }
   }
-  std::array<double, 4 * gaps> speed;
-  for (std::size_t g = 0; g < gaps; ++g)
+  std::array<double, 4 * intervals> speed;
+  for (std::size_t g = 0; g < intervals; ++g)
     for (std::size_t q = 0; q < 4; ++q) {
       const double t = from[g] + half_gap[g] * (1.0 + xi[q]);
       const Vec<D> d = seg.first_derivative(t);
@@ -121,16 +129,20 @@ Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
   if (squares_in_range) {
     for (double& v : speed) v = std::sqrt(v);
   } else {
-    for (std::size_t g = 0; g < gaps; ++g)
+    for (std::size_t g = 0; g < intervals; ++g)
       for (std::size_t q = 0; q < 4; ++q) speed[4 * g + q] = norm(seg.first_derivative(from[g] + half_gap[g] * (1.0 + xi[q])));
   }
   const auto length = [&](std::size_t g) {
     const double* v = &speed[4 * g];
     return half_gap[g] * (wt[0] * (v[0] + v[3]) + wt[1] * (v[1] + v[2]));
   };
-  for (std::size_t j = 1; j < kNodes; ++j) {
-    check_s[j - 1] = p.s[j - 1] + length(2 * j - 2);
-    p.s[j] = check_s[j - 1] + length(2 * j - 1);
+  for (std::size_t j = 0, i = 0, c = 0; j < gaps; ++j) {
+    if (checked(j)) {
+      check_s[c] = p.s[j] + length(i++);
+      p.s[j + 1] = check_s[c++] + length(i++);
+    } else {
+      p.s[j + 1] = p.s[j] + length(i++);
+    }
   }
   const double s1 = p.s[kNodes - 1];
   p.mid = 0.5 * (s0 + s1);
@@ -151,17 +163,17 @@ Trial build_trial(const Segment<D>& seg, double t0, double t1, double s0) {
   // The measured error of coefficients c: the largest over the check points, infinite when
   // any is not finite.
   const auto measure = [&](const std::array<double, kNodes>& c) {
-    std::array<double, kNodes - 1> error, delta, between, speed_sq;
-    for (std::size_t j = 0; j + 1 < kNodes; ++j) {  // without branches: it vectorizes
+    std::array<double, checks> error, delta, between, speed_sq;
+    for (std::size_t j = 0; j < checks; ++j) {  // without branches: it vectorizes
       const double t = std::min(std::max(horner(c, (check_s[j] - p.mid) * p.inv_half), t0), t1);
       between[j] = 0.5 * (t + check_t[j]);
       delta[j] = std::fabs(t - check_t[j]);
       const Vec<D> d = seg.first_derivative(between[j]);
       speed_sq[j] = dot(d, d);
     }
-    for (std::size_t j = 0; j + 1 < kNodes; ++j) error[j] = delta[j] * std::sqrt(speed_sq[j]);
+    for (std::size_t j = 0; j < checks; ++j) error[j] = delta[j] * std::sqrt(speed_sq[j]);
     if (!squares_in_range)
-      for (std::size_t j = 0; j + 1 < kNodes; ++j) error[j] = delta[j] * norm(seg.first_derivative(between[j]));
+      for (std::size_t j = 0; j < checks; ++j) error[j] = delta[j] * norm(seg.first_derivative(between[j]));
     double worst = 0.0;
     unsigned finite = 1;
     for (const double e : error) {

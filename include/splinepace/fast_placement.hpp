@@ -9,8 +9,9 @@
 // Chebyshev points in s. The interpolant (degree 12) is kept in the power basis of
 // u = (2 s - s0 - s1)/(s1 - s0) in [-1, 1] (two cache lines per piece, Horner's rule). Its
 // error is then measured, not assumed: midway between neighbouring nodes (where an
-// interpolant's error peaks) the exact arc length of the approximated parameter is compared
-// with the requested one; the piece's bound is twice the largest measured error, plus eight
+// interpolant's error peaks), in one gap of each pair mirrored about the middle (the peaks
+// of the nodes' error come in such pairs), the exact arc length of the approximated
+// parameter is compared with the requested one; the piece's bound is twice the largest measured error, plus eight
 // times the accuracy of the arc lengths themselves (1e-14 of the segment's length). Pieces are
 // chosen from a first trial over the whole panel: its error, which the decay of the
 // coefficients leaves, predicts how many equal parts meet the tolerance (the error scales as
