@@ -1,6 +1,10 @@
 // The paper's method (place_paper: implicit gradient, eq. (11) by bisection, the segment walk
-// and the end correction) on the benchmarks' walk with the additional point, over M.
+// and the end correction) on a smooth curve, an Archimedean spiral through 10^3 points with the
+// additional point, over M.
 #include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
 
 #include "bench_curves.hpp"
 #include "splinepace/arc_length.hpp"
@@ -10,7 +14,14 @@
 static void BM_PlacePaper(benchmark::State& state) {
   splinepace::FitOptions<2> options;
   options.extra = splinepace::ExtraPoint::last;  // the paper's additional data point
-  const auto spline = splinepace::fit_cubic_spline<2>(bench::random_walk(10000), options);
+  // A smooth curve: the method is first order and made for dense sampling of smooth paths (on
+  // the benchmarks' random walk, with its sharp turns, its drift overruns P_n).
+  std::vector<splinepace::Vec2> points;
+  for (int i = 0; i <= 1000; ++i) {
+    const double angle = 0.02 * 3.14159265358979323846 * i;  // ten turns
+    points.push_back(splinepace::Vec2{{angle * std::cos(angle), angle * std::sin(angle)}});
+  }
+  const auto spline = splinepace::fit_cubic_spline<2>(points, options);
   const splinepace::ArcLengthTable<2> table(spline);
   const auto count = static_cast<std::size_t>(state.range(0));
   const std::vector<double> u = splinepace::uniform_positions(count);
