@@ -13,11 +13,11 @@ namespace splinepace::detail {
 namespace {
 
 /// Freed blocks kept for reuse, up to a total of 256 MiB (a spline of 10^6 points holds about
-/// 100 MiB): a block handed back to the system
-/// comes back as fresh pages that the kernel zeroes on first touch, which for repeated work
-/// (a fit per frame, a benchmark loop) costs more than the work itself. Blocks are reused
-/// at exactly their size. Never destroyed (blocks may be freed during static destruction);
-/// what it holds at exit stays reachable.
+/// 100 MiB): a block handed back to the system comes back as fresh pages that the kernel
+/// zeroes on first touch, which for repeated work (a fit per frame, a benchmark loop) costs
+/// more than the work itself. Blocks are reused at exactly their size; when the cache is full
+/// the oldest go back to the system. Never destroyed (blocks may be freed during static
+/// destruction); what it holds at exit stays reachable.
 struct BlockCache {
   std::mutex mutex;
   std::vector<std::pair<void*, std::size_t>> blocks;
@@ -62,17 +62,29 @@ void large_deallocate(void* p, std::size_t bytes) noexcept {
     return;
   }
   const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
+  if (rounded > BlockCache::limit) {
+    std::free(p);
+    return;
+  }
+  // Room is made by handing back the oldest blocks: the sizes in use now are the ones that
+  // come back (a cache full of sizes an earlier job used would refuse them all).
+  std::vector<void*> released;
   try {
     BlockCache& c = cache();
     const std::lock_guard lock(c.mutex);
-    if (c.bytes + rounded <= BlockCache::limit) {
-      c.blocks.emplace_back(p, rounded);
-      c.bytes += rounded;
-      return;
+    std::size_t oldest = 0;
+    while (c.bytes + rounded > BlockCache::limit && oldest < c.blocks.size()) {
+      released.push_back(c.blocks[oldest].first);
+      c.bytes -= c.blocks[oldest++].second;
     }
-  } catch (...) {  // no memory for the cache's own list: give the block back instead
+    c.blocks.erase(c.blocks.begin(), c.blocks.begin() + static_cast<std::ptrdiff_t>(oldest));
+    c.blocks.emplace_back(p, rounded);
+    c.bytes += rounded;
+  } catch (...) {  // no memory for the lists: give the block back instead
+    released.clear();
+    std::free(p);
   }
-  std::free(p);
+  for (void* q : released) std::free(q);
 }
 
 }  // namespace splinepace::detail
