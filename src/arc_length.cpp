@@ -15,14 +15,21 @@
 namespace splinepace {
 namespace {
 
-/// Speed minima inside the segment: roots of d|P'|^2/dt = 2 P'.P'' in (0, h). With
-/// P' = u + v t + w t^2 (u = a1, v = 2 a2, w = 3 a3) and P'' = v + 2 w t:
-///   P'.P'' = u.v + (2 u.w + v.v) t + 3 v.w t^2 + 2 w.w t^3.
+/// Speed minima inside the segment: roots of d|P'|^2/dt = 2 P'.P'' in (0, h), found in
+/// x = t / h: with P'(h x) = u + v x + w x^2 (u = a1, v = 2 a2 h, w = 3 a3 h^2) and
+/// dP'/dx = v + 2 w x,
+///   P'.dP'/dx = u.v + (2 u.w + v.v) x + 3 v.w x^2 + 2 w.w x^3.
+/// In x every coefficient is a product of two speeds; in t the higher ones carry 1/h^k and
+/// underflowed for long segments (h near 1e148, found by fuzzing), which put the cut at a
+/// stop far from the stop, and the table off by 1e-6 there.
 template <int D>
 detail::Roots<3> speed_critical_points(const Segment<D>& seg) {
-  const Vec<D> u = seg.a[1], v = seg.a[2] * 2.0, w = seg.a[3] * 3.0;
+  const double h = seg.h;
+  const Vec<D> u = seg.a[1], v = seg.a[2] * (2.0 * h), w = seg.a[3] * (3.0 * h * h);
   const std::array<double, 4> c{dot(u, v), 2.0 * dot(u, w) + dot(v, v), 3.0 * dot(v, w), 2.0 * dot(w, w)};
-  return detail::roots_in(c, 0.0, seg.h);
+  detail::Roots<3> roots = detail::roots_in(c, 0.0, 1.0);
+  for (std::size_t i = 0; i < roots.size; ++i) roots.value[i] = std::min(roots.value[i] * h, h);
+  return roots;
 }
 
 /// True when |P'| >= floor on the whole segment, by the convex hull of the Bernstein

@@ -156,3 +156,23 @@ TEST(ArcLength, TheTableIsTheSameForAnyNumberOfThreads) {
     EXPECT_EQ(many.path_length(), one.path_length());
   }
 }
+
+// A long segment (parameter length near 1e148) on a path that turns back: the speed minimum
+// (a stop) must be found where it is. Its search once worked in t, where the higher
+// coefficients (a3 ~ 1/h^2) underflowed, and the table was off by 1e-6 (found by fuzzing).
+TEST(ArcLength, LongSegmentsFindTheirStops) {
+  const std::vector<Vec2> points{{{0, 0}}, {{-9.8683e148, 0}}, {{-3.8548e146, 0}}, {{-9.6735e148, 0}}, {{0, 0}}};
+  FitOptions<2> options;
+  options.end = EndCondition::not_a_knot;
+  const auto spline = fit_cubic_spline<2>(points, options);
+  const ArcLengthTable<2> table(spline);
+  for (std::size_t i = 0; i < spline.segments().size(); ++i) {
+    const Segment<2>& seg = spline.segments()[i];
+    // Independent of the panels: 10^5 equal pieces, each by the 8-point rule (a stop inside
+    // one piece costs at most that piece's error, far below the tolerance).
+    double reference = 0.0;
+    const int n = 100000;
+    for (int k = 0; k < n; ++k) reference += gauss_arc_length(seg, seg.h * k / n, seg.h * (k + 1) / n);
+    EXPECT_NEAR(table.segment_length(i), reference, 1e-10 * reference) << "segment " << i + 1;
+  }
+}

@@ -51,10 +51,7 @@ FUZZ_TARGET(fit_place) {
         const Sample<2> f = placer.place(uniform_target(k, count, L));
         const double s = table.length_at(SegmentParam{f.segment, f.t});
         fuzz::require(all_finite(f.point), "fast sample not finite");
-        // The table is the judge here, and on extreme curves it is itself only good to about
-        // 1e-9 L (the exact method's check above allows as much): the bound is checked to that
-        // standard; the unit tests check it strictly.
-        fuzz::require(std::fabs(s - f.target) <= inverse.error_bound() + 1e-9 * L, "fast bound broken");
+        fuzz::require(std::fabs(s - f.target) <= inverse.error_bound() + 8 * DBL_EPSILON * L, "fast bound broken");
       }
     }
     try {
