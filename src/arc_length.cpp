@@ -4,11 +4,10 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <exception>
 #include <span>
 #include <string>
-#include <thread>
 
+#include "parallel_ranges.hpp"
 #include "poly_roots.hpp"
 #include "splinepace/error.hpp"
 
@@ -113,31 +112,13 @@ template <int D>
 ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline, unsigned threads) : spline_(&spline) {
   const auto segs = spline.segments();
   const std::size_t n = segs.size();
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  // Below a few thousand segments a thread costs more than it saves.
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 2048)));
-  std::vector<SegmentPanels<D>> parts(threads);
+  const unsigned ranges = detail::range_count(n, threads, 2048);
+  std::vector<SegmentPanels<D>> parts(ranges);
   for (auto& part : parts) {  // several panels per segment are usual (about 6 on a random walk)
-    part.starts.reserve(8 * n / threads);
-    part.lengths.reserve(8 * n / threads);
+    part.starts.reserve(8 * n / ranges);
+    part.lengths.reserve(8 * n / ranges);
   }
-  if (threads == 1) {
-    parts[0].build(segs, 0, n);
-  } else {
-    std::vector<std::thread> pool;
-    std::vector<std::exception_ptr> errors(threads);
-    for (unsigned w = 0; w < threads; ++w)
-      pool.emplace_back([&, w] {
-        try {
-          parts[w].build(segs, n * w / threads, n * (w + 1) / threads);
-        } catch (...) {
-          errors[w] = std::current_exception();
-        }
-      });
-    for (auto& t : pool) t.join();
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
-  }
+  detail::run_ranges(n, ranges, [&](unsigned w, std::size_t begin, std::size_t end) { parts[w].build(segs, begin, end); });
   std::size_t panels = 0;
   for (const auto& part : parts) panels += part.starts.size();
   knot_length_.assign(n + 1, 0.0);

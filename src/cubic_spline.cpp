@@ -139,6 +139,13 @@ unsigned fit_natural_in_place(const LargeVector<Vec<D>>& p, const LargeVector<do
   // with its next row.
   const auto slope = [&](std::size_t i) { return (p[i + 1] - p[i]) * (1.0 / h[i]); };
   Vec<D> top_slope = slope(0), bottom_slope = slope(last);
+  // Row i loses its term in M_j (j = i - 1 or i + 1, already eliminated; off-diagonal h_k,
+  // k = min(i, j)): its pivot d and right-hand side r change.
+  const auto eliminate = [&](double& d, Vec<D>& r, std::size_t j, std::size_t k) {
+    const double f = h[k] / pivot(j);
+    d -= f * h[k];
+    r = r - mom(j) * f;
+  };
   // Row i: h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = rhs_i. From the top, row i
   // loses its M_{i-1} term (i = 1 .. middle - 1); from the bottom, its M_{i+1} term
   // (i = last .. middle + 1).
@@ -148,11 +155,7 @@ unsigned fit_natural_in_place(const LargeVector<Vec<D>>& p, const LargeVector<do
       const Vec<D> next = slope(top);
       Vec<D> r = (next - top_slope) * 6.0;
       top_slope = next;
-      if (top > 1) {
-        const double f = h[top - 1] / pivot(top - 1);
-        d -= f * h[top - 1];
-        r = r - mom(top - 1) * f;
-      }
+      if (top > 1) eliminate(d, r, top - 1, top - 1);
       pivot(top) = d;
       mom(top) = r;
     }
@@ -161,11 +164,7 @@ unsigned fit_natural_in_place(const LargeVector<Vec<D>>& p, const LargeVector<do
       const Vec<D> before = slope(bottom - 1);
       Vec<D> r = (bottom_slope - before) * 6.0;
       bottom_slope = before;
-      if (bottom < last) {
-        const double f = h[bottom] / pivot(bottom + 1);
-        d -= f * h[bottom];
-        r = r - mom(bottom + 1) * f;
-      }
+      if (bottom < last) eliminate(d, r, bottom + 1, bottom);
       pivot(bottom) = d;
       mom(bottom) = r;
     }
@@ -175,16 +174,8 @@ unsigned fit_natural_in_place(const LargeVector<Vec<D>>& p, const LargeVector<do
     const std::size_t i = middle;  // between the two chains' slopes
     double d = 2.0 * (h[i - 1] + h[i]);
     Vec<D> r = (bottom_slope - top_slope) * 6.0;
-    if (i > 1) {
-      const double f = h[i - 1] / pivot(i - 1);
-      d -= f * h[i - 1];
-      r = r - mom(i - 1) * f;
-    }
-    if (i < last) {
-      const double f = h[i] / pivot(i + 1);
-      d -= f * h[i];
-      r = r - mom(i + 1) * f;
-    }
+    if (i > 1) eliminate(d, r, i - 1, i - 1);
+    if (i < last) eliminate(d, r, i + 1, i);
     pivot(i) = d;
     mom(i) = r;
   }

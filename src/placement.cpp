@@ -5,10 +5,9 @@
 #include <array>
 #include <cfloat>
 #include <cmath>
-#include <exception>
 #include <string>
-#include <thread>
 
+#include "parallel_ranges.hpp"
 #include "splinepace/error.hpp"
 
 namespace splinepace {
@@ -388,38 +387,16 @@ template <int D>
 void place_exact_parallel(const ArcLengthTable<D>& table, std::span<const double> targets, std::span<Sample<D>> out,
                           unsigned threads) {
   if (out.size() != targets.size()) throw Error(ErrorCode::invalid_argument, "place_exact_parallel: out has the wrong size");
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  // Below a few thousand targets a thread costs more than it saves.
   const std::size_t n = targets.size();
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 4096)));
   const bool sorted = std::is_sorted(targets.begin(), targets.end());
-  const auto work = [&](std::size_t begin, std::size_t end) {
+  detail::run_ranges(n, detail::range_count(n, threads, 4096), [&](unsigned, std::size_t begin, std::size_t end) {
     if (sorted) {
       place_exact_sorted<D>(table, targets.subspan(begin, end - begin), out.subspan(begin, end - begin));
       return;
     }
     ExactPlacer<D> placer(table);
     for (std::size_t k = begin; k < end; ++k) out[k] = placer.place(targets[k]);
-  };
-  if (threads <= 1) {
-    work(0, n);
-    return;
-  }
-  std::vector<std::thread> pool;
-  std::vector<std::exception_ptr> errors(threads);
-  for (unsigned w = 0; w < threads; ++w) {
-    const std::size_t begin = n * w / threads, end = n * (w + 1) / threads;
-    pool.emplace_back([&, w, begin, end] {
-      try {
-        work(begin, end);
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
-  }
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  });
 }
 
 template void place_exact_parallel<2>(const ArcLengthTable<2>&, std::span<const double>, std::span<Sample<2>>, unsigned);

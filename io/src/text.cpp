@@ -117,25 +117,17 @@ bool same_file(const std::string& a, const std::string& b) {
   return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) && std::filesystem::equivalent(a, b, ec);
 }
 
-namespace {
-template <class String>
-void append_double(String& out, double value) {
+void append_number(std::string& out, double value) {
   char buf[32];
   const auto r = detail::to_chars(buf, buf + sizeof buf, value);
   out.append(buf, static_cast<std::size_t>(r.ptr - buf));
 }
-template <class String>
-void append_whole(String& out, std::size_t value) {
+
+void append_number(std::string& out, std::size_t value) {
   char buf[24];
   const auto r = std::to_chars(buf, buf + sizeof buf, value);
   out.append(buf, static_cast<std::size_t>(r.ptr - buf));
 }
-}  // namespace
-
-void append_number(std::string& out, double value) { append_double(out, value); }
-void append_number(std::string& out, std::size_t value) { append_whole(out, value); }
-void append_number(TextBuffer& out, double value) { append_double(out, value); }
-void append_number(TextBuffer& out, std::size_t value) { append_whole(out, value); }
 
 std::string quote_value(std::string_view text) {
   std::string out = "'";

@@ -48,8 +48,6 @@ void append_number(std::string& out, std::size_t value);
 
 /// Text in memory that can be large (rows of samples), backed by huge pages.
 using TextBuffer = std::basic_string<char, std::char_traits<char>, LargeAllocator<char>>;
-void append_number(TextBuffer& out, double value);
-void append_number(TextBuffer& out, std::size_t value);
 
 /// A value quoted for an error message: at most 40 characters, non-printables as '?'.
 std::string quote_value(std::string_view text);
