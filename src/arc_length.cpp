@@ -122,6 +122,7 @@ ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline, unsigned threads
   std::size_t panels = 0;
   for (const auto& part : parts) panels += part.starts.size();
   knot_length_.assign(n + 1, 0.0);
+  segment_length_.assign(n, 0.0);
   segment_panel_.assign(n + 1, 0);
   panel_seg_.reserve(panels);
   panel_t_.reserve(panels);
@@ -134,6 +135,7 @@ ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline, unsigned threads
     for (const std::size_t count : part.count) {
       segment_panel_[i] = panel_t_.size();
       knot_length_[i] = sum + comp;
+      double own = 0.0, own_comp = 0.0;  // the segment's own sum: short segments late in a long path keep their digits
       for (const std::size_t stop = k + count; k < stop; ++k) {
         panel_seg_.push_back(i);
         panel_t_.push_back(part.starts[k]);
@@ -142,7 +144,11 @@ ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline, unsigned threads
         const double t = sum + x;
         comp += std::fabs(sum) >= std::fabs(x) ? (sum - t) + x : (x - t) + sum;
         sum = t;
+        const double o = own + x;
+        own_comp += own >= x ? (own - o) + x : (x - o) + own;  // Neumaier again (both >= 0)
+        own = o;
       }
+      segment_length_[i] = own + own_comp;
       if (!std::isfinite(sum))
         throw Error(ErrorCode::degenerate_geometry,
                     "the arc length of segment " + std::to_string(i + 1) + " is not finite; rescale the data");

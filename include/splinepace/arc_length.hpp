@@ -102,7 +102,9 @@ class ArcLengthTable {
   double total_length() const { return knot_length_.back(); }
   /// Arc length from P_1 to the start of each segment (size segments + 1).
   std::span<const double> knot_lengths() const { return knot_length_; }
-  double segment_length(std::size_t segment) const { return knot_length_[segment + 1] - knot_length_[segment]; }
+  /// Length of one segment: the sum of its own panels (not a difference of running sums, which
+  /// would lose the digits of a short segment late in a long path).
+  double segment_length(std::size_t segment) const { return segment_length_[segment]; }
   std::size_t panel_count() const { return panel_t_.size(); }
 
   /// s at (segment, t).
@@ -134,6 +136,7 @@ class ArcLengthTable {
  private:
   const CubicSpline<D>* spline_;
   LargeVector<double> knot_length_;
+  LargeVector<double> segment_length_;
   LargeVector<std::size_t> segment_panel_;  // first panel of each segment (+ sentinel)
   LargeVector<std::size_t> panel_seg_;
   LargeVector<double> panel_t_;
