@@ -2,6 +2,7 @@
 #include "splinepace/paper_method.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "splinepace/error.hpp"
@@ -85,10 +86,11 @@ PaperResult place_paper(const ArcLengthTable<2>& table, std::span<const double> 
       const double sigma = lin >= 0 ? 1.0 : -1.0;
       // eq. (11): a3 dt^3 + (3 a3 t_p + a2) dt^2 + (3 a3 t_p^2 + 2 a2 t_p + a1) dt = sigma |M|.
       auto g11 = [&](double dt) { return sigma * (((a3 * dt + quad) * dt + lin) * dt) - m_abs; };
-      // Past the last segment the walk may run on its cubic for up to one more segment
-      // length (paper-notes §5.12); farther than that the extrapolation means nothing.
-      const bool extrapolate = i == last_segment;
-      const double rem = (extrapolate ? 2.0 * seg.h : seg.h) - tp;
+      // Past the end of the last segment the walk runs on along its cubic, as the paper does,
+      // however far (paper-notes §5.12): the end correction takes the overshoot back, and the
+      // caller reports how far it went.
+      const bool extrapolate = i == last_segment && tp >= seg.h;
+      const double rem = extrapolate ? std::numeric_limits<double>::infinity() : seg.h - tp;
       // The first bracket is the linear estimate |M| / |dc/dt|, not T: T is a length, the
       // parameter step is T / |dP/dt|, and with a parameter that is not chord length (Bézier
       // segments run over [0, 1]) a bracket of T could span the whole segment, past a turning
@@ -98,20 +100,22 @@ PaperResult place_paper(const ArcLengthTable<2>& table, std::span<const double> 
       double lo = 0.0, hi = std::min(std::isfinite(dt_linear) && dt_linear > 0.0 ? dt_linear : T, rem);
       bool overshoot = false;
       if (T > 0.0) {
-        int doublings = 0;
-        while (g11(hi) < 0.0) {
+        for (int doublings = 0; g11(hi) < 0.0; ++doublings) {
           if (hi == rem) {
             overshoot = true;
             break;
           }
+          // The extrapolated cubic may turn back in this coordinate before it covers the step
+          // (its value then never reaches |M|): the walk cannot go on.
+          if (extrapolate && (doublings > 2100 || !std::isfinite(2.0 * hi)))
+            throw Error(ErrorCode::computation_failed,
+                        "the paper's method cannot go on past P_n at sample " + std::to_string(k + 1) +
+                            ": the last cubic, extrapolated, turns back in " + (in_x ? "x" : "y") +
+                            " before it covers the step of eq. (11); use an additional point (--extra reflect) or "
+                            "--method exact");
           lo = hi;
           hi = std::min(2.0 * hi, rem);
-          if (++doublings > 2000) break;  // unreachable: hi reaches rem after ~log2(rem/T) steps
         }
-        if (overshoot && extrapolate)
-          throw Error(ErrorCode::computation_failed,
-                      "the paper's method overran P_n by more than a segment at sample " + std::to_string(k + 1) +
-                          "; use an additional point (--extra reflect or last)");
       }
       if (!overshoot) {
         // Bisection (the paper's choice) to 1e-15 of the segment's parameter length.
@@ -127,15 +131,20 @@ PaperResult place_paper(const ArcLengthTable<2>& table, std::span<const double> 
         raw[k] = {i, tp};
         break;
       }
-      // The target lies beyond P_{i+1}: carry the remaining distance (paper-notes §5.8).
+      // The target lies beyond P_{i+1}: carry the remaining distance (paper-notes §5.8), to the
+      // next segment or, past the last one, onto its cubic extrapolated.
       const double carried = opt.carry == Carry::euclid ? norm(spline.points()[i + 1] - p)
                                                         : std::fabs(seg.position(seg.h)[c] - p[c]) * stretch;
       T -= carried;
       ++st.carries;
-      ++i;
-      tp = 0.0;
+      if (i == last_segment) {
+        tp = seg.h;
+      } else {
+        ++i;
+        tp = 0.0;
+      }
       if (T <= 0.0) {
-        raw[k] = {i, 0.0};
+        raw[k] = {i, tp};
         ++st.on_data_point;
         break;
       }
