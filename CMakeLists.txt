@@ -60,20 +60,8 @@ target_compile_options(splinepace PRIVATE -fno-math-errno)
 target_link_libraries(splinepace PRIVATE $<BUILD_INTERFACE:splinepace_warnings>
                                  PUBLIC $<BUILD_INTERFACE:splinepace_sanitizers>)
 
-# ---- I/O library (CSV, JSON, output files): not part of the core ----------------------------
-find_package(nlohmann_json 3 REQUIRED)
-add_library(splinepace_io ${SPLINEPACE_IO_SOURCES})
-add_library(splinepace::io ALIAS splinepace_io)
-set_target_properties(splinepace_io PROPERTIES EXPORT_NAME io)
-target_include_directories(splinepace_io PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
-target_link_libraries(splinepace_io PUBLIC splinepace nlohmann_json::nlohmann_json
-                                    PRIVATE PkgConfig::TINYXML2 $<BUILD_INTERFACE:splinepace_warnings>)
-
 # ---- expressions (muParser): the speed and increments expressions of the rules ----------------
+find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 add_library(splinepace_expr ${SPLINEPACE_EXPR_SOURCES})
 add_library(splinepace::expr ALIAS splinepace_expr)
@@ -81,8 +69,31 @@ set_target_properties(splinepace_expr PROPERTIES EXPORT_NAME expr)
 target_include_directories(splinepace_expr PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/expr/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(splinepace_expr PUBLIC splinepace splinepace_io
+target_link_libraries(splinepace_expr PUBLIC splinepace
                                       PRIVATE PkgConfig::MUPARSER $<BUILD_INTERFACE:splinepace_warnings>)
+
+# ---- the job layer: one sampling run (spec, options, run, sinks) for every front end ----------
+find_package(nlohmann_json 3 REQUIRED)
+add_library(splinepace_job ${SPLINEPACE_JOB_SOURCES})
+add_library(splinepace::job ALIAS splinepace_job)
+set_target_properties(splinepace_job PROPERTIES EXPORT_NAME job)
+target_include_directories(splinepace_job PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/job/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_options(splinepace_job PRIVATE -fno-math-errno)
+target_link_libraries(splinepace_job PUBLIC splinepace splinepace_expr nlohmann_json::nlohmann_json
+                                     PRIVATE $<BUILD_INTERFACE:splinepace_warnings>)
+
+# ---- I/O library (CSV, JSON, SVG input; sample files; plots): not part of the core -----------
+add_library(splinepace_io ${SPLINEPACE_IO_SOURCES})
+add_library(splinepace::io ALIAS splinepace_io)
+set_target_properties(splinepace_io PROPERTIES EXPORT_NAME io)
+target_include_directories(splinepace_io PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+target_link_libraries(splinepace_io PUBLIC splinepace splinepace_job nlohmann_json::nlohmann_json
+                                    PRIVATE PkgConfig::TINYXML2 $<BUILD_INTERFACE:splinepace_warnings>)
 
 # ---- command line ---------------------------------------------------------------------------
 if(SPLINEPACE_BUILD_CLI)
@@ -93,14 +104,14 @@ if(SPLINEPACE_BUILD_CLI)
   add_executable(splinepace_cli tools/cli/main.cpp ${SPLINEPACE_CLI_SOURCES} "${CMAKE_CURRENT_BINARY_DIR}/figure8_data.cpp")
   target_include_directories(splinepace_cli PRIVATE tools/cli)
   set_target_properties(splinepace_cli PROPERTIES OUTPUT_NAME splinepace)
-  target_link_libraries(splinepace_cli PRIVATE splinepace_io splinepace_expr CLI11::CLI11 splinepace_warnings)
+  target_link_libraries(splinepace_cli PRIVATE splinepace_io splinepace_job CLI11::CLI11 splinepace_warnings)
 endif()
 
 # ---- install: libraries, headers, the command, a CMake package and a pkg-config file ---------
 include(CMakePackageConfigHelpers)
-install(TARGETS splinepace splinepace_io splinepace_expr EXPORT splinepaceTargets
+install(TARGETS splinepace splinepace_expr splinepace_job splinepace_io EXPORT splinepaceTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/splinepace io/include/splinepace expr/include/splinepace
+install(DIRECTORY include/splinepace io/include/splinepace expr/include/splinepace job/include/splinepace
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(SPLINEPACE_BUILD_CLI)
   install(TARGETS splinepace_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

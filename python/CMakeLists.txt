@@ -5,7 +5,7 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(splinepace_python MODULE src/module.cpp)
 set_target_properties(splinepace_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/splinepace")
-target_link_libraries(splinepace_python PRIVATE splinepace splinepace_io splinepace_expr)
+target_link_libraries(splinepace_python PRIVATE splinepace splinepace_job splinepace_io)
 foreach(f __init__.py __init__.pyi py.typed)
   configure_file(splinepace/${f} "${CMAKE_CURRENT_BINARY_DIR}/splinepace/${f}" COPYONLY)
 endforeach()
@@ -18,6 +18,10 @@ install(FILES splinepace/__init__.py splinepace/__init__.pyi splinepace/py.typed
 
 if(SPLINEPACE_BUILD_TESTS)
   add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set(cli "")
+  if(SPLINEPACE_BUILD_CLI)
+    set(cli ";SPLINEPACE_CLI=$<TARGET_FILE:splinepace_cli>")
+  endif()
   set_tests_properties(python PROPERTIES ENVIRONMENT
-                       "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SPLINEPACE_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples")
+                       "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SPLINEPACE_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples${cli}")
 endif()

@@ -2,6 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(splinepace_tests
+  job_test.cpp
+  worker_pool_test.cpp
   arc_length_test.cpp
   cubic_spline_test.cpp
   curvature_rule_test.cpp
@@ -19,15 +21,14 @@ add_executable(splinepace_tests
   placement_test.cpp
   rules_test.cpp
   vec_test.cpp)
-target_link_libraries(splinepace_tests PRIVATE splinepace splinepace_io splinepace_expr GTest::gtest GTest::gmock GTest::gtest_main
+target_link_libraries(splinepace_tests PRIVATE splinepace splinepace_job splinepace_io splinepace_expr GTest::gtest GTest::gmock GTest::gtest_main
                                                splinepace_warnings)
+target_include_directories(splinepace_tests PRIVATE ${PROJECT_SOURCE_DIR}/job/src)
 target_compile_definitions(splinepace_tests PRIVATE SPLINEPACE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(splinepace_tests DISCOVERY_TIMEOUT 60)
 
 if(SPLINEPACE_BUILD_CLI)
-  add_executable(splinepace_cli_tests cli_test.cpp hostile_test.cpp worker_pool_test.cpp
-                                     ${PROJECT_SOURCE_DIR}/tools/cli/worker_pool.cpp)
-  target_include_directories(splinepace_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
+  add_executable(splinepace_cli_tests cli_test.cpp hostile_test.cpp)
   target_link_libraries(splinepace_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gmock
                                                      GTest::gtest_main splinepace_warnings)
   find_program(SPLINEPACE_XMLLINT xmllint)
@@ -47,7 +48,7 @@ add_executable(splinepace_fuzz_regressions fuzz/regression_test.cpp fuzz/fuzz_re
                                            fuzz/fuzz_fit_place.cpp)
 target_compile_definitions(splinepace_fuzz_regressions PRIVATE SPLINEPACE_FUZZ_REGRESSION
                            SPLINEPACE_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
-target_link_libraries(splinepace_fuzz_regressions PRIVATE splinepace splinepace_io splinepace_expr GTest::gtest
+target_link_libraries(splinepace_fuzz_regressions PRIVATE splinepace splinepace_job splinepace_io splinepace_expr GTest::gtest
                                                           GTest::gtest_main splinepace_warnings)
 gtest_discover_tests(splinepace_fuzz_regressions DISCOVERY_TIMEOUT 60)
 

@@ -6,6 +6,7 @@
 #include "splinepace/error.hpp"
 #include "splinepace/expr/expression.hpp"
 #include "splinepace/expr/speed_expression.hpp"
+#include "splinepace/io/features.hpp"
 
 using namespace splinepace;
 using ::testing::HasSubstr;
@@ -31,7 +32,7 @@ TEST(Expression, ErrorsShowTheExpressionAndPosition) {
 
 TEST(Features, InterpolateLinearlyAndHoldAtTheEnds) {
   const io::CsvTable t = io::parse_csv("s,size\n0.2,1\n0.6,3\n1,2\n", "f.csv");
-  const expr::FeatureTable f = expr::features_from_csv(t);
+  const FeatureTable f = io::features_from_csv(t);
   double v = 0;
   f.at(0.4, std::span<double>(&v, 1));
   EXPECT_DOUBLE_EQ(v, 2.0);
@@ -42,7 +43,7 @@ TEST(Features, InterpolateLinearlyAndHoldAtTheEnds) {
 }
 
 TEST(Features, BadFilesSaySo) {
-  const auto bad = [](const char* text) { return [text] { expr::features_from_csv(io::parse_csv(text, "f.csv")); }; };
+  const auto bad = [](const char* text) { return [text] { io::features_from_csv(io::parse_csv(text, "f.csv")); }; };
   EXPECT_THAT(bad("size,mass\n1,2\n"), ThrowsMessage<Error>(HasSubstr("f.csv:1: a features file needs a column s")));
   EXPECT_THAT(bad("s,size\n0.5,1\n0.2,2\n"), ThrowsMessage<Error>(HasSubstr("f.csv:3: s must increase strictly")));
   EXPECT_THAT(bad("s,size\n0,1\n1.5,2\n"), ThrowsMessage<Error>(HasSubstr("f.csv:3: s = 1.5")));

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-using splinepace::cli::WorkerPool;
+using splinepace::job::WorkerPool;
 
 TEST(WorkerPool, RunsEveryPartOncePerJob) {
   for (unsigned workers : {1u, 2u, 3u}) {

@@ -38,13 +38,15 @@ target_compile_definitions(web_deps PUBLIC MUPARSER_STATIC)
 list(TRANSFORM SPLINEPACE_CORE_SOURCES PREPEND "${root}/")
 list(TRANSFORM SPLINEPACE_IO_SOURCES PREPEND "${root}/")
 list(TRANSFORM SPLINEPACE_EXPR_SOURCES PREPEND "${root}/")
+list(TRANSFORM SPLINEPACE_JOB_SOURCES PREPEND "${root}/")
 list(TRANSFORM SPLINEPACE_CLI_SOURCES PREPEND "${root}/")
 file(READ "${root}/examples/figure8.csv" SPLINEPACE_FIGURE8_CSV)
 configure_file("${root}/tools/cli/figure8_data.cpp.in" "${CMAKE_CURRENT_BINARY_DIR}/figure8_data.cpp" @ONLY)
 
 add_executable(splinepace_web src/web_module.cpp ${SPLINEPACE_CORE_SOURCES} ${SPLINEPACE_IO_SOURCES}
-               ${SPLINEPACE_EXPR_SOURCES} ${SPLINEPACE_CLI_SOURCES} "${CMAKE_CURRENT_BINARY_DIR}/figure8_data.cpp")
+               ${SPLINEPACE_EXPR_SOURCES} ${SPLINEPACE_JOB_SOURCES} ${SPLINEPACE_CLI_SOURCES} "${CMAKE_CURRENT_BINARY_DIR}/figure8_data.cpp")
 target_include_directories(splinepace_web PRIVATE "${root}/include" "${root}/io/include" "${root}/expr/include"
+                                                  "${root}/job/include"
                                                   "${root}/tools/cli")
 target_include_directories(splinepace_web SYSTEM PRIVATE "${SPLINEPACE_WEB_HEADERS}")
 target_compile_options(splinepace_web PRIVATE -Wall -Wextra -fno-math-errno)

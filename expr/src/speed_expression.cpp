@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "splinepace/error.hpp"
-#include "splinepace/io/text.hpp"
 #include "splinepace/rules.hpp"
 
 namespace splinepace::expr {
@@ -12,60 +11,7 @@ namespace {
 
 const std::vector<std::string> kBuiltins{"s", "S", "K", "kappa", "x", "y", "z"};
 
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
-  throw Error(ErrorCode::parse_error, where + ": " + what);
-}
-
 }  // namespace
-
-void FeatureTable::at(double q, std::span<double> out) const {
-  const std::size_t n = s.size();
-  std::size_t hi = static_cast<std::size_t>(std::upper_bound(s.begin(), s.end(), q) - s.begin());
-  for (std::size_t f = 0; f < names.size(); ++f) {
-    const std::vector<double>& v = values[f];
-    if (hi == 0) out[f] = v.front();
-    else if (hi == n) out[f] = v.back();
-    else {
-      const double w = (q - s[hi - 1]) / (s[hi] - s[hi - 1]);
-      out[f] = v[hi - 1] + w * (v[hi] - v[hi - 1]);
-    }
-  }
-}
-
-FeatureTable features_from_csv(const io::CsvTable& t) {
-  if (t.header.empty())
-    fail(t.rows() ? t.where(0) : t.source, "a features file needs a header naming its columns (s and the features)");
-  const std::string head = t.source + ":" + std::to_string(t.header_line);
-  const std::size_t sc = t.column("s");
-  if (sc == t.columns) fail(head, "a features file needs a column s (the arc length as a fraction 0..1)");
-  if (t.columns < 2) fail(head, "a features file needs at least one feature column besides s");
-  if (t.rows() == 0) fail(t.source, "the features file has no rows");
-  FeatureTable out;
-  for (std::size_t c = 0; c < t.columns; ++c) {
-    if (c == sc) continue;
-    const std::string& name = t.header[c];
-    if (std::find(kBuiltins.begin(), kBuiltins.end(), name) != kBuiltins.end())
-      fail(head, "feature column " + io::quote_value(name) + " has the name of a built-in variable");
-    if (std::find(out.names.begin(), out.names.end(), name) != out.names.end())
-      fail(head, "feature column " + io::quote_value(name) + " appears twice");
-    out.names.push_back(name);
-    std::vector<double> v(t.rows());
-    for (std::size_t r = 0; r < t.rows(); ++r) v[r] = t.at(r, c);
-    out.values.push_back(std::move(v));
-  }
-  for (std::size_t r = 0; r < t.rows(); ++r) {
-    const double s = t.at(r, sc);
-    if (!(s >= 0.0 && s <= 1.0)) fail(t.where(r), "s = " + std::to_string(s) + " is outside 0..1 (s is a fraction of the path)");
-    if (r > 0 && !(s > out.s.back()))
-      fail(t.where(r), "s must increase strictly from row to row (the file is unsorted or has a repeated s)");
-    out.s.push_back(s);
-  }
-  return out;
-}
-
-FeatureTable read_features(const std::string& path) {
-  return features_from_csv(io::parse_csv(io::read_text(path), io::display_name(path)));
-}
 
 std::vector<std::string> speed_variables(const FeatureTable* features) {
   std::vector<std::string> v = kBuiltins;

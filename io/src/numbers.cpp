@@ -8,11 +8,6 @@
 
 namespace splinepace::io {
 
-std::string NumberColumn::where(std::size_t i) const {
-  if (lines.empty()) return source;
-  return source + ":" + std::to_string(lines[std::min(i, lines.size() - 1)]);
-}
-
 NumberColumn parse_number_column(std::string_view text, const std::string& source) {
   const CsvTable table = parse_csv(text, source);
   if (table.columns > 1)

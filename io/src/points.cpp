@@ -27,12 +27,6 @@ bool ends_with(const std::string& s, std::string_view suffix) {
 
 }  // namespace
 
-std::string PointData::where(std::size_t i) const {
-  if (lines.empty()) return source;
-  const std::size_t line = lines[std::min(i, lines.size() - 1)];
-  return line == 0 ? source : source + ":" + std::to_string(line);
-}
-
 PointData parse_points_csv(std::string_view text, const std::string& source) {
   CsvTable table = parse_csv(text, source, 8);
   PointData out;

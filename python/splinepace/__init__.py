@@ -9,6 +9,8 @@ True
 The numbers come from the C++ library (the same code as the splinepace command). Errors raise
 splinepace.Error, a ValueError, with the library's message.
 """
-from ._core import Error, Spline, __version__, accel_fractions, ease, fit, increments_positions, sample, svg_path
+from ._core import (Error, Spline, __version__, accel_fractions, ease, fit, implicit, increments_positions, measure,
+                    options, sample, svg_path)
 
-__all__ = ["Error", "Spline", "accel_fractions", "ease", "fit", "increments_positions", "sample", "svg_path", "__version__"]
+__all__ = ["Error", "Spline", "accel_fractions", "ease", "fit", "implicit", "increments_positions", "measure",
+           "options", "sample", "svg_path", "__version__"]

@@ -20,35 +20,93 @@ class Spline:
     def closed(self) -> bool: ...
     @property
     def knots(self) -> list[float]: ...
+    @property
+    def summary(self) -> dict[str, Any]: ...
     def evaluate(self, tau: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
     def derivative(self, tau: npt.ArrayLike, order: int = 1) -> npt.NDArray[np.float64]: ...
     def s(self, tau: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
     def tau(self, s: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
 
+# The first argument of fit, sample, measure and implicit: points (n x 2 or n x 3), a file name
+# (the command's --in), or None with svg_path=; sample also takes a fitted Spline.
+Curve = Union[Spline, npt.ArrayLike, str, None]
+Vector = Union[Sequence[float], str]
+Number = Union[float, int, str]
+
 def fit(
-    points: npt.ArrayLike,
-    param: str = "chord",
-    end: str = "natural",
-    extra: str = "none",
-    start_tangent: Optional[Sequence[float]] = None,
-    end_tangent: Optional[Sequence[float]] = None,
-    curve: str = "natural",
-    alpha: float = 0.5,
+    points: Union[npt.ArrayLike, str, None] = None,
+    /,
+    *,
+    in_: Optional[str] = None,
+    svg_path: Optional[str] = None,
+    path_id: Optional[str] = None,
+    subpath: Optional[int] = None,
+    curve: Optional[str] = None,
+    alpha: Optional[Number] = None,
+    param: Optional[str] = None,
+    end: Optional[str] = None,
+    extra: Optional[str] = None,
+    start_tangent: Optional[Vector] = None,
+    end_tangent: Optional[Vector] = None,
     tcb: Optional[Sequence[tuple[float, float, float]]] = None,
 ) -> Spline: ...
 
 def svg_path(d: str, subpath: Optional[int] = None, extra: str = "none") -> Spline: ...
 
 def sample(
-    curve: Union[Spline, npt.ArrayLike],
+    curve_or_points: Curve = None,
+    /,
     *,
-    rule: str = "uniform",
-    count: Optional[int] = None,
-    method: str = "exact",
+    # input and curve (refused with a fitted Spline)
+    in_: Optional[str] = None,
+    svg_path: Optional[str] = None,
+    path_id: Optional[str] = None,
+    subpath: Optional[int] = None,
+    curve: Optional[str] = None,
+    alpha: Optional[Number] = None,
+    param: Optional[str] = None,
+    end: Optional[str] = None,
+    extra: Optional[str] = None,
+    start_tangent: Optional[Vector] = None,
+    end_tangent: Optional[Vector] = None,
+    # rule
+    rule: Optional[str] = None,
+    count: Optional[Union[int, str]] = None,
+    v0: Optional[Number] = None,
+    v1: Optional[Number] = None,
+    ease: Optional[str] = None,
+    speed_expr: Optional[str] = None,
     speed: Union[str, Callable[[Any], float], None] = None,
-    **options: Any,
+    features: Union[str, dict[str, Sequence[float]], None] = None,
+    increments: Union[str, Sequence[float], None] = None,
+    increments_expr: Optional[str] = None,
+    positions: Union[str, Sequence[float], None] = None,
+    measure: Optional[str] = None,
+    curv_measure: Optional[str] = None,
+    floor: Optional[Number] = None,
+    axis: Optional[str] = None,
+    # time
+    duration: Optional[Number] = None,
+    fps: Optional[Number] = None,
+    laps: Optional[Union[int, str]] = None,
+    # method
+    method: Optional[str] = None,
+    tolerance: Optional[Number] = None,
+    threads: Optional[Union[int, str]] = None,
+    # the paper's method
+    m1: Optional[Union[int, str]] = None,
+    length: Optional[str] = None,
+    carry: Optional[str] = None,
+    correction: Optional[str] = None,
+    grad: Optional[str] = None,
+    # output
+    columns: Optional[str] = None,
+    **more: Any,
 ) -> dict[str, Any]: ...
 
+def measure(points: Union[npt.ArrayLike, str, None] = None, /, *, m1: Optional[Union[int, str]] = None, **fit_options: Any) -> dict[str, Any]: ...
+def implicit(points: Union[npt.ArrayLike, str, None] = None, /, *, local: bool = False, **fit_options: Any) -> dict[str, Any]: ...
+def options() -> dict[str, list[tuple[str, str, str, str]]]: ...
 def ease(name: str, theta: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
 def accel_fractions(count: int, v0: float = 0.0, v1: float = 1.0) -> list[float]: ...
 def increments_positions(d: Sequence[float]) -> list[float]: ...

@@ -34,7 +34,7 @@ def test_points_are_fitted_with_the_given_options():
 
 def test_paper_method_reproduces_the_notes():
     out = sp.sample(figure8(), extra="last", count=41, method="paper")
-    s = out["summary"]
+    s = out["summary"]["paper"]
     assert s["max_rel_spacing_error"] == pytest.approx(0.785, rel=0.01)
     assert s["rms_rel_spacing_error"] == pytest.approx(0.175, rel=0.01)
     assert math.hypot(out["x"][20], out["y"][20]) == pytest.approx(0.527, rel=0.01)
@@ -116,10 +116,10 @@ def test_paper_method_on_other_curves_with_a_run_out():
     out = sp.sample(wave, count=41, method="paper")
     assert (out["x"][-1], out["y"][-1]) == (100.0, -10.0)
     # First-order method: well under half an ideal step here (21 steps before the bracket fix).
-    assert out["summary"]["max_rel_spacing_error"] < 0.5
+    assert out["summary"]["paper"]["max_rel_spacing_error"] < 0.5
     pts = np.array([[0, 0], [10, 20], [30, 25], [45, 5], [60, -10], [80, 0]], dtype=float)
     cr = sp.fit(pts, curve="catmull-rom", extra="reflect")
     assert cr.segments == 5
-    assert sp.sample(cr, count=41, method="paper")["summary"]["max_rel_spacing_error"] < 0.5
-    with pytest.raises(sp.Error, match="use extra='reflect'"):
+    assert sp.sample(cr, count=41, method="paper")["summary"]["paper"]["max_rel_spacing_error"] < 0.5
+    with pytest.raises(sp.Error, match="use --extra reflect"):
         sp.svg_path("M 0 0 C 1 1 2 1 3 0", extra="last")

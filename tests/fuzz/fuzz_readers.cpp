@@ -7,6 +7,7 @@
 #include "fuzz_support.hpp"
 #include "splinepace/error.hpp"
 #include "splinepace/expr/speed_expression.hpp"
+#include "splinepace/io/features.hpp"
 #include "splinepace/io/csv.hpp"
 #include "splinepace/io/numbers.hpp"
 #include "splinepace/io/points.hpp"
@@ -33,7 +34,7 @@ FUZZ_TARGET(readers) {
   } catch (const Error&) {
   }
   try {
-    const auto f = splinepace::expr::features_from_csv(splinepace::io::parse_csv(text, "features.csv"));
+    const auto f = splinepace::io::features_from_csv(splinepace::io::parse_csv(text, "features.csv"));
     for (std::size_t i = 1; i < f.s.size(); ++i) fuzz::require(f.s[i] > f.s[i - 1], "features unsorted");
   } catch (const Error&) {
   }

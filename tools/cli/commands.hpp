@@ -1,76 +1,41 @@
-// The subcommands of `splinepace`: their options (registered on a CLI11 app) and their runs.
+// The subcommands of `splinepace`: their options (registered on a CLI11 app, the job layer's
+// table for the run's own options) and their runs.
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <cstddef>
-#include <optional>
+#include <deque>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include "splinepace/job/options.hpp"
 
 namespace splinepace::cli {
 
-/// Options that choose and fit the spline, shared by every subcommand that reads data.
-struct SplineArgs {
-  std::string in;
-  std::string param = "chord";
-  std::string end = "natural";
-  std::string extra = "none";
-  std::string start_tangent;
-  std::string end_tangent;
-  std::string curve = "natural";  // natural | catmull-rom | kochanek-bartels | bezier
-  double alpha = 0.5;             // Catmull–Rom and Kochanek–Bartels knot exponent
-  std::string svg_path;           // SVG path data (implies bezier)
-  std::string path_id;            // the path of an SVG file
-  std::optional<std::size_t> subpath;
+/// The job layer's options of one subcommand, registered as text; given() hands the ones on
+/// the command line to the job layer, which parses and checks them.
+class JobOptions {
+ public:
+  void add(CLI::App& cmd, const std::vector<job::OptionInfo>& table);
+  job::OptionList given() const;
+
+ private:
+  std::vector<std::pair<std::string, CLI::Option*>> options_;
+  std::deque<std::string> values_;  // stable addresses for CLI11
 };
 
-struct SampleArgs {
+/// The command's own output options of `sample`.
+struct OutputArgs {
   std::string out = "-";
   std::string format;
-  std::string rule = "uniform";
-  std::string count;
-  std::string method = "exact";
-  double tolerance = 1e-6;  // fast: bound on |s - L| relative to the ideal step
-  unsigned threads = 0;     // exact: workers (0: one per core)
   bool summary_only = false;
-  // Rule parameters.
-  std::string increments;       // increments: d_1..d_{M-1}, one per line
-  std::string increments_expr;  // increments: d_i as an expression in i
-  std::string positions;        // positions: u_1..u_M, one per line
-  std::optional<double> v0, v1; // accel
-  std::string ease;             // ease: a CSS easing function
-  std::string speed_expr;       // speed: v as an expression
-  std::string features;         // speed: a CSV of features along the path
-  std::string curv_measure;     // curvature: length (default) | dt
-  std::string measure;          // curvature: K (default) | kappa
-  std::optional<double> floor;  // curvature: density m / mean(m) + floor
-  std::string axis;             // curvature: polyline | exact (default per method)
-  // Time axis and loops.
-  std::optional<double> duration, fps;
-  std::optional<std::size_t> laps;
-  // Plots of the run (2D).
   std::string svg;
   std::string animate;
-  // The paper's method (paper-notes.md §5).
-  std::size_t m1 = 9;
-  std::string length = "poly";
-  std::string carry = "euclid";
-  std::string correction = "param";
-  std::string grad = "implicit";
-};
-
-struct MeasureArgs {
-  std::string out = "-";
-  std::size_t m1 = 9;
 };
 
 struct FiguresArgs {
   std::string out;
   double fps = 10;
-};
-
-struct ImplicitArgs {
-  std::string out = "-";
-  bool local = false;
 };
 
 class Commands {
@@ -86,11 +51,10 @@ class Commands {
   CLI::App* implicit_ = nullptr;
   CLI::App* figures_ = nullptr;
   CLI::App* demo_ = nullptr;
+  JobOptions sample_options_, measure_options_, implicit_options_;
+  OutputArgs output_;
+  std::string measure_out_ = "-", implicit_out_ = "-";
   FiguresArgs figures_args_;
-  SplineArgs spline_;
-  SampleArgs sample_args_;
-  MeasureArgs measure_args_;
-  ImplicitArgs implicit_args_;
 };
 
 }  // namespace splinepace::cli

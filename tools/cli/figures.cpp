@@ -8,13 +8,27 @@
 #include "splinepace/error.hpp"
 #include "splinepace/io/points.hpp"
 #include "splinepace/io/svg_path.hpp"
+#include "splinepace/io/input.hpp"
 #include "splinepace/io/text.hpp"
+#include "splinepace/job/run.hpp"
 
 namespace splinepace::cli {
 namespace {
 
 constexpr const char* kPaperColor = "#d62728";
 constexpr const char* kExactColor = "#1f77b4";
+
+using Fitted2 = job::Fitted<2>;
+
+/// The planar spline and table of a path made from 2D points.
+const Fitted2& fitted2(const job::Path& path) {
+  const Fitted2* out = nullptr;
+  path.visit([&](const auto& f) {
+    if constexpr (std::decay_t<decltype(f.spline)>::dimension == 2) out = &f;
+  });
+  if (!out) throw Error(ErrorCode::invalid_argument, "figures: a planar path was expected");
+  return *out;
+}
 
 /// One rule on the figure-eight, by the paper's method and the exact one.
 struct Comparison {
@@ -43,14 +57,29 @@ std::pair<double, double> spacing_error(const ArcLengthTable<2>& table, const st
   return {mx, n ? std::sqrt(sum / static_cast<double>(n)) : 0.0};
 }
 
-Comparison compare(const ArcLengthTable<2>& table, const std::string& name, const std::string& rule,
-                   const std::vector<double>& u_paper, const std::vector<double>& u_exact) {
+/// The rule on the figure-eight by the paper's method and the exact one, through the job layer
+/// (the paper's accuracy is its summary's).
+Comparison compare(const job::Path& path, const std::string& name, const std::string& rule, const job::Rule& spec_rule,
+                   std::optional<std::size_t> count) {
   Comparison c{name, rule, {}, {}, {}, 0, 0};
-  const PaperResult res = place_paper(table, u_paper);
-  c.paper = res.samples;
-  c.accuracy = paper_accuracy(table, u_paper, res);
-  c.exact = place_exact(table, map_to_targets(u_exact, table.path_length()));
-  std::tie(c.exact_max_error, c.exact_rms_error) = spacing_error(table, c.exact);
+  job::SampleSpec spec;
+  spec.rule = spec_rule;
+  spec.count = count;
+  spec.threads = 1;
+  spec.method.method = job::Method::paper;
+  job::SampleCollector<2> paper, exact;
+  const nlohmann::json summary = job::run_sample(spec, path, paper);
+  c.paper = paper.take();
+  const auto& acc = summary["paper"];
+  c.accuracy = {acc["max_rel_spacing_error"].get<double>(), acc["rms_rel_spacing_error"].get<double>(),
+                acc["max_distance_to_exact"].get<double>()};
+  spec.method.method = job::Method::exact;
+  (void)job::run_sample(spec, path, exact);
+  c.exact = exact.take();
+  path.visit([&](const auto& f) {
+    if constexpr (std::decay_t<decltype(f.spline)>::dimension == 2)
+      std::tie(c.exact_max_error, c.exact_rms_error) = spacing_error(f.table, c.exact);
+  });
   return c;
 }
 
@@ -120,11 +149,12 @@ std::string write_figures(const std::string& dir_name, double fps) {
   std::filesystem::create_directories(dir, ec);
   if (!std::filesystem::is_directory(dir)) throw Error(ErrorCode::io_error, dir_name + ": cannot create the directory");
 
-  const io::PointData data = io::parse_points_csv(figure8_csv, "figure8.csv");
-  FitOptions<2> opt;
-  opt.extra = ExtraPoint::last;
-  const CubicSpline<2> spline = fit_cubic_spline<2>(data.points<2>(), opt);
-  const ArcLengthTable<2> table(spline);
+  job::FitSpec fit;
+  fit.extra = ExtraPoint::last;
+  const job::Path path(io::parse_points_csv(figure8_csv, "figure8.csv"), fit);
+  const Fitted2& fitted = fitted2(path);
+  const CubicSpline<2>& spline = fitted.spline;
+  const ArcLengthTable<2>& table = fitted.table;
 
   // Fig. 1: K (eq. 5) against arc length, the method-1 points on the polyline axis, |kappa|.
   {
@@ -169,13 +199,11 @@ std::string write_figures(const std::string& dir_name, double fps) {
     write_text(dir / "fig3.csv", long_csv(p.axes.series, "x", "y"));
   }
   // Figs. 4-6.
-  std::vector<double> d;
-  for (int i = 1; i <= 42; ++i) d.push_back(std::fabs(std::cos(std::acos(-1.0) * i / 21.0)));
+  NumberColumn d{"|cos(pi i/21)|", {}, {}};
+  for (int i = 1; i <= 42; ++i) d.values.push_back(std::fabs(std::cos(std::acos(-1.0) * i / 21.0)));
   const std::vector<Comparison> runs{
-      compare(table, "fig4", "uniform", uniform_positions(41), uniform_positions(41)),
-      compare(table, "fig5", "curvature", curvature_positions_polyline(spline, 9, 41),
-              curvature_positions_exact(table, 41)),
-      compare(table, "fig6", "increments |cos(pi i/21)|", increments_positions(d), increments_positions(d))};
+      compare(path, "fig4", "uniform", job::UniformRule{}, 41), compare(path, "fig5", "curvature", job::CurvatureRule{}, 41),
+      compare(path, "fig6", "increments |cos(pi i/21)|", job::IncrementsRule{d, ""}, std::nullopt)};
   const char* titles[] = {"Fig. 4: 41 samples at constant speed", "Fig. 5: 41 samples by the curvature rule",
                           "Fig. 6: 43 samples with increments |cos(pi i/21)|"};
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -237,9 +265,16 @@ std::string write_figures(const std::string& dir_name, double fps) {
     write_text(dir / "curves.csv", long_csv(panel.axes.series, "x", "y"));
 
     const std::string heart_path = "M 10 40 C 10 60, 40 60, 40 40 C 40 60, 70 60, 70 40 Q 70 20 40 0 Q 10 20 10 40 Z";
-    const CubicSpline<2> heart = bezier_path<2>(io::parse_svg_path(heart_path));
-    const ArcLengthTable<2> ht(heart);
-    const auto samples = place_exact(ht, map_to_targets(uniform_positions(40), ht.path_length()));
+    job::InputSpec heart_input;
+    heart_input.svg_path = heart_path;
+    const job::Path heart_path_fit(io::read_input(heart_input), job::FitSpec{});
+    const CubicSpline<2>& heart = fitted2(heart_path_fit).spline;
+    job::SampleSpec uniform40;
+    uniform40.count = 40;
+    uniform40.threads = 1;
+    job::SampleCollector<2> heart_samples;
+    (void)job::run_sample(uniform40, heart_path_fit, heart_samples);
+    const std::vector<Sample<2>>& samples = heart_samples.samples();
     io::Panel bp = curve_plot(heart, "40 samples at constant speed on an SVG path (C, Q, Z)", 600, 420, false);
     bp.axes.series.push_back(sample_series(samples, "exact method (o)", io::Marker::circle, kExactColor, "sample exact"));
     write_text(dir / "bezier.svg", io::render_svg(figure_of({bp}, 420)));

@@ -35,7 +35,8 @@ std::vector<std::string> join_negative_values(const std::vector<std::string>& ar
 }  // namespace
 
 int splinepace::cli::run_command_line(const std::vector<std::string>& arguments) {
-  CLI::App app{"splinepace: place sample points on cubic spline curves so that their spacing follows a rule"};
+  CLI::App app{"splinepace: place sample points on cubic spline curves so that their spacing follows a rule",
+               "splinepace"};
   app.set_version_flag("--version", std::string("splinepace ") + splinepace::version_string);
   app.require_subcommand(1);
   splinepace::cli::Commands commands(app);

@@ -1,14 +1,13 @@
-// `splinepace sample`: rules, methods, the time axis, laps, and the output of samples.
+// `splinepace sample`: the job layer's run, written as CSV or JSON, with plots of the run.
 #pragma once
-
-#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "common.hpp"
 
 namespace splinepace::cli {
 
-void add_sample_options(CLI::App& cmd, SampleArgs& a);
-int run_sample(const io::PointData& data, const SplineArgs& sa, const SampleArgs& a, Clock::time_point t_start);
+/// Adds --out, --format, --summary-only, --svg and --animate.
+void add_output_options(CLI::App& cmd, OutputArgs& a);
+int run_sample(const job::OptionList& options, const OutputArgs& a);
 
 }  // namespace splinepace::cli

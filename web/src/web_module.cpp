@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "common.hpp"
 #include "figures.hpp"
 #include "run.hpp"
+#include "splinepace/io/input.hpp"
 
 namespace {
 
@@ -66,7 +66,7 @@ val run(const val& arguments) {
 /// bezier: true for an SVG path (the points are its control polygon P0, C, C, P1, ...)}
 /// or {error: "splinepace: error: ..."}.
 val read_input(const val& source) {
-  splinepace::cli::SplineArgs a;
+  splinepace::job::InputSpec a;
   a.svg_path = source["svgPath"].isString() ? source["svgPath"].as<std::string>() : "";
   a.in = source["in"].isString() ? source["in"].as<std::string>() : "";
   a.path_id = source["pathId"].isString() ? source["pathId"].as<std::string>() : "";
@@ -74,7 +74,7 @@ val read_input(const val& source) {
   if (subpath > 0) a.subpath = static_cast<std::size_t>(subpath);
   val result = val::object();
   try {
-    const splinepace::io::PointData data = splinepace::cli::read_input(a);
+    const splinepace::PointData data = splinepace::io::read_input(a);
     const auto array = [](const std::vector<double>& v) {
       val out = val::array();
       for (double c : v) out.call<void>("push", c);
@@ -87,7 +87,7 @@ val read_input(const val& source) {
       result.set("continuity", array(data.continuity));
       result.set("bias", array(data.bias));
     }
-    result.set("bezier", a.curve == "bezier");
+    result.set("bezier", data.control_polygon);
   } catch (const std::exception& e) {
     result.set("error", std::string("splinepace: error: ") + e.what());
   }

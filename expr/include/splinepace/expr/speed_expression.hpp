@@ -14,24 +14,12 @@
 #include <vector>
 
 #include "splinepace/expr/expression.hpp"
-#include "splinepace/io/csv.hpp"
+#include "splinepace/input_data.hpp"
 #include "splinepace/motion.hpp"
 
 namespace splinepace::expr {
 
-struct FeatureTable {
-  std::vector<std::string> names;           ///< feature columns, s excluded
-  std::vector<double> s;                    ///< fractions of the path length, strictly increasing
-  std::vector<std::vector<double>> values;  ///< values[feature][row]
-
-  /// Each feature at fraction q, linearly interpolated (constant outside the rows).
-  void at(double q, std::span<double> out) const;
-};
-
-/// @throws Error (parse_error) "FILE:LINE: ..." for no header, no s column, s outside [0, 1]
-///         or not strictly increasing, a feature named like a built-in variable, no rows.
-FeatureTable features_from_csv(const io::CsvTable& table);
-FeatureTable read_features(const std::string& path);
+using FeatureTable = splinepace::FeatureTable;  // input_data.hpp; read by io::read_features
 
 /// The variable names of a speed expression: s, S, K, kappa, x, y, z, then the features.
 std::vector<std::string> speed_variables(const FeatureTable* features);

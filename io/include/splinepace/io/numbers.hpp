@@ -8,17 +8,11 @@
 #include <string_view>
 #include <vector>
 
+#include "splinepace/input_data.hpp"
+
 namespace splinepace::io {
 
-struct NumberColumn {
-  std::string source;
-  std::vector<double> values;      ///< all finite
-  std::vector<std::size_t> lines;  ///< 1-based source line of each value
-
-  std::size_t size() const { return values.size(); }
-  /// "FILE:LINE" of value i (i past the end: the last value).
-  std::string where(std::size_t i) const;
-};
+using NumberColumn = splinepace::NumberColumn;  // input_data.hpp
 
 /// @throws splinepace::Error (parse_error) "FILE:LINE: ..." for a value that is not a finite
 ///         number, more than one number on a line, or no numbers at all.

@@ -8,31 +8,12 @@
 #include <string_view>
 #include <vector>
 
-#include "splinepace/vec.hpp"
+#include "splinepace/input_data.hpp"
 
 namespace splinepace::io {
 
-struct PointData {
-  std::string source;
-  int dimension = 0;
-  std::vector<double> coords;      ///< row-major, dimension per point
-  std::vector<std::size_t> lines;  ///< 1-based source line of each point (0 if unknown)
-  /// Kochanek–Bartels parameters per point, from optional CSV columns tension, continuity,
-  /// bias (empty when the file has none of them; a missing one of the three is 0).
-  std::vector<double> tension, continuity, bias;
-
-  std::size_t size() const { return lines.size(); }
-  template <int D>
-  std::vector<Vec<D>> points() const {
-    std::vector<Vec<D>> out(size());
-    for (std::size_t i = 0; i < size(); ++i)
-      for (std::size_t c = 0; c < D; ++c) out[i][c] = coords[i * D + c];
-    return out;
-  }
-  /// "FILE:LINE" (or "FILE" when the line is unknown) of point i; i past the end names the
-  /// last point (a point derived from the data, such as a closing or reflected one).
-  std::string where(std::size_t i) const;
-};
+/// The data points with their source lines (input_data.hpp).
+using PointData = splinepace::PointData;
 
 /// CSV: with a header, columns named x, y and optionally z (in any order), and optionally
 /// tension, continuity, bias; without one, 2 or 3 columns. @throws splinepace::Error (parse_error) "FILE:LINE: ...".

@@ -1,65 +1,62 @@
-// Streaming output of samples as CSV or JSON (design.md "Output CSV"): a header, then one
-// row per sample with columns k, segment (1-based), t, tau, x, y[, z], s, L, then, when
-// asked for, lap (laps around a closed path, from 1) and the time axis: time, speed
-// (ds/dt), accel (d2s/dt2), vx, vy[, vz] (the velocity: speed times the unit tangent). Numbers are
-// written by std::to_chars in the shortest form that reads back exactly. Rows are buffered
-// and written in chunks, so any number of samples streams in constant memory.
+// The samples of a run as CSV or JSON (design.md "Output CSV"): a header, then one row per
+// sample with the run's columns (job/columns.hpp), integers for k, segment and lap, every
+// other number in the shortest form that reads back to the same double. The sink formats the
+// rows of a chunk on the run's workers and writes them in order, the writing of one chunk
+// overlapping the making of the next, so any number of samples streams in bounded memory.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <future>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
 #include "splinepace/io/text.hpp"
-#include "splinepace/placement.hpp"
+#include "splinepace/job/sample_sink.hpp"
 
 namespace splinepace::io {
 
 enum class OutputFormat { csv, json };
 
-/// Which optional columns a writer has.
-struct SampleColumns {
-  bool lap = false;
-  bool kinematics = false;
-};
-
-/// The optional values of one row.
-template <int D>
-struct SampleExtras {
-  long long lap = 1;  ///< laps from 1 (0 or less when a back easing runs before the start)
-  double time = 0, speed = 0, accel = 0;
-  Vec<D> velocity{};
-};
-
 /// csv unless the path ends in .json.
 OutputFormat format_for_path(const std::string& path);
 
-template <int D>
-class SampleWriter {
+class SampleFileSink final : public job::SampleSink {
  public:
-  SampleWriter(OutputFile& out, OutputFormat format, SampleColumns columns = {});
-  /// Appends sample k (1-based); `extras` fills the optional columns.
-  /// @throws splinepace::Error (computation_failed) if a value is not finite: never NaN out.
-  void write(std::size_t k, const Sample<D>& sample, const SampleExtras<D>& extras = {});
-  /// Appends row k's text to `buffer` without writing it (k = 1 is the first row). Const:
-  /// threads may format disjoint rows at once, then hand them to write_formatted in order.
-  /// @throws splinepace::Error (computation_failed) if a value is not finite.
-  void format(TextBuffer& buffer, std::size_t k, const Sample<D>& sample, const SampleExtras<D>& extras = {}) const;
-  /// Appends rows made by format(), in order.
-  void write_formatted(std::string_view rows);
-  /// Flushes; JSON output gets the summary object and is closed.
+  /// Writes to `out`, which the caller commits after finish().
+  SampleFileSink(OutputFile& out, OutputFormat format);
+  SampleFileSink(const SampleFileSink&) = delete;
+  SampleFileSink& operator=(const SampleFileSink&) = delete;
+  ~SampleFileSink() override;
+
+  void start(const job::SampleLayout& layout) override;
+  void prepare(const job::SampleChunk& part_of_chunk, unsigned part) override;
+  void consume(const job::SampleChunk& chunk) override;
+  /// After the run: the last rows, then for JSON the summary object, and the document closed.
+  /// @throws Error (io_error) on a write error.
   void finish(const nlohmann::json& summary);
 
+  /// Appends the row of sample `i` of `chunk` (the CSV line or the JSON object) to `text`.
+  void format_row(TextBuffer& text, const job::SampleChunk& chunk, std::size_t i) const;
+
  private:
-  void flush_if_full();
+  struct alignas(64) Rows {  // one cache line each: every append writes the string's size
+    TextBuffer text;
+  };
+  void wait();
+
   OutputFile& out_;
   OutputFormat format_;
-  SampleColumns columns_;
-  std::vector<std::string> names_;  // column names, as JSON keys with their quotes and ": "
-  TextBuffer buffer_;
+  std::vector<job::Column> columns_;
+  std::vector<std::string> keys_;  // JSON: the column names with their quotes and ": "
+  std::size_t chunks_ = 0;         // chunks consumed
+  bool header_written_ = false;
+  // Two sets of rows: chunk c - 1 is written (a copy into the kernel, as costly as formatting)
+  // on its own thread while the workers format chunk c.
+  std::array<std::vector<Rows>, 2> rows_;
+  std::future<void> writing_;
 };
 
 }  // namespace splinepace::io

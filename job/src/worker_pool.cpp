@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <system_error>
 
-namespace splinepace::cli {
+namespace splinepace::job {
 
 WorkerPool::WorkerPool(unsigned workers) : workers_(std::max(1u, workers)), errors_(workers_) {
   for (unsigned part = 1; part < workers_; ++part) {
@@ -68,4 +68,4 @@ void WorkerPool::run(const std::function<void(unsigned)>& job) {
     if (e) std::rethrow_exception(e);
 }
 
-}  // namespace splinepace::cli
+}  // namespace splinepace::job

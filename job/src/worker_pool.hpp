@@ -1,5 +1,5 @@
-// A fixed set of threads that run one job at a time, each on its own part: the command
-// places and formats a chunk of samples per job, so the threads are started once per run
+// A fixed set of threads that run one job at a time, each on its own part: a run
+// places (and a sink formats) a chunk of samples per job, so the threads are started once per run
 // rather than once per chunk.
 #pragma once
 
@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-namespace splinepace::cli {
+namespace splinepace::job {
 
 class WorkerPool {
  public:
@@ -41,4 +41,4 @@ class WorkerPool {
   std::vector<std::exception_ptr> errors_;
 };
 
-}  // namespace splinepace::cli
+}  // namespace splinepace::job

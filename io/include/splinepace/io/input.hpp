@@ -1,0 +1,24 @@
+// A run's input as the front ends read it: the points of a CSV, JSON or SVG file or of SVG
+// path data, and the readers of the files that options name (job::OptionInputs).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "splinepace/input_data.hpp"
+#include "splinepace/job/options.hpp"
+
+namespace splinepace::io {
+
+/// The points of `in` (CSV or JSON, "-" for stdin; an .svg file: its path `path_id`) or of SVG
+/// path data `svg_path`; an SVG path gives its control polygon P0, C, C, P1, ...
+/// (PointData::control_polygon), `subpath` choosing one of several.
+/// @throws Error (invalid_argument) for both or neither of `in` and `svg_path`, or SVG options
+///         without SVG input; what the readers throw.
+PointData read_input(const job::InputSpec& input);
+
+/// The readers of rule files (read_number_column) and features (read_features).
+job::OptionInputs file_readers();
+
+}  // namespace splinepace::io

@@ -1,0 +1,50 @@
+#include "splinepace/io/input.hpp"
+
+#include "splinepace/error.hpp"
+#include "splinepace/io/features.hpp"
+#include "splinepace/io/numbers.hpp"
+#include "splinepace/io/points.hpp"
+#include "splinepace/io/svg_path.hpp"
+#include "splinepace/io/text.hpp"
+
+namespace splinepace::io {
+namespace {
+
+[[noreturn]] void usage(const std::string& what) { throw Error(ErrorCode::invalid_argument, what); }
+
+}  // namespace
+
+PointData read_input(const job::InputSpec& input) {
+  const std::string& in = input.in;
+  const bool svg_file = in.size() > 4 && in.compare(in.size() - 4, 4, ".svg") == 0;
+  if (!input.svg_path.empty() && !in.empty()) usage("give --in or --svg-path, not both");
+  if (input.svg_path.empty() && in.empty()) usage("--in FILE (or --svg-path DATA) is required");
+  if (input.svg_path.empty() && !svg_file) {
+    if (!input.path_id.empty() || input.subpath) usage("--path-id and --subpath belong to SVG input");
+    return read_points(in);
+  }
+  const std::vector<BezierSegment<2>> segs = input.svg_path.empty()
+                                                 ? read_svg_file_path(in, input.path_id, input.subpath)
+                                                 : parse_svg_path(input.svg_path, input.subpath);
+  PointData data;
+  data.source = input.svg_path.empty() ? display_name(in) : "--svg-path";
+  data.dimension = 2;
+  data.control_polygon = true;
+  const auto add = [&](const Vec2& p) {
+    data.coords.push_back(p[0]);
+    data.coords.push_back(p[1]);
+    data.lines.push_back(0);
+  };
+  add(segs.front().p[0]);
+  for (const auto& s : segs) add(s.p[1]), add(s.p[2]), add(s.p[3]);
+  return data;
+}
+
+job::OptionInputs file_readers() {
+  job::OptionInputs r;
+  r.numbers = [](const std::string& path) { return read_number_column(path); };
+  r.features = [](const std::string& path) { return read_features(path); };
+  return r;
+}
+
+}  // namespace splinepace::io

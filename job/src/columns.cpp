@@ -1,0 +1,63 @@
+#include "splinepace/job/columns.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "usage.hpp"
+
+namespace splinepace::job {
+namespace {
+
+constexpr std::array<std::string_view, column_count> kNames{"k",   "segment", "t",    "tau",   "x",     "y",
+                                                            "z",   "s",       "L",    "lap",   "time",  "speed",
+                                                            "accel", "vx",    "vy",   "vz"};
+
+}  // namespace
+
+std::string_view column_name(Column c) { return kNames[static_cast<std::size_t>(c)]; }
+
+std::vector<Column> ColumnSet::all() const {
+  std::vector<Column> out;
+  out.reserve(column_count);
+  for (std::size_t i = 0; i < column_count; ++i) {
+    const Column c = static_cast<Column>(i);
+    const bool third = c == Column::z || c == Column::vz;
+    const bool timed = c == Column::time || c == Column::speed || c == Column::accel || c == Column::vx ||
+                       c == Column::vy || c == Column::vz;
+    if ((third && dimension != 3) || (c == Column::lap && !lap) || (timed && !kinematics)) continue;
+    out.push_back(c);
+  }
+  return out;
+}
+
+bool ColumnSet::has(Column c) const {
+  const std::vector<Column> a = all();
+  return std::find(a.begin(), a.end(), c) != a.end();
+}
+
+std::vector<Column> parse_columns(std::string_view list, const ColumnSet& available) {
+  std::vector<Column> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string_view name = list.substr(start, comma - start);
+    const auto it = std::find(kNames.begin(), kNames.end(), name);
+    if (it == kNames.end())
+      usage_error("--columns: unknown column '" + std::string(name) +
+                  "'; the columns are k, segment, t, tau, x, y, z, s, L, lap, time, speed, accel, vx, vy, vz");
+    const Column c = static_cast<Column>(it - kNames.begin());
+    if (!available.has(c)) {
+      const std::string why = c == Column::z || c == Column::vz ? "the input is 2D"
+                              : c == Column::lap                ? "there is no --laps"
+                                                                : "there is no time axis (--fps or --duration)";
+      usage_error("--columns: this run has no column '" + std::string(name) + "' (" + why + ")");
+    }
+    if (std::find(out.begin(), out.end(), c) != out.end())
+      usage_error("--columns: '" + std::string(name) + "' is named twice");
+    out.push_back(c);
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace splinepace::job

@@ -1,0 +1,330 @@
+// Option text -> SampleSpec: the checks and messages of the command, for every front end.
+#include "splinepace/job/options.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "names.hpp"
+#include "splinepace/detail/charconv.hpp"
+#include "splinepace/error.hpp"
+#include "splinepace/job/run.hpp"
+#include "usage.hpp"
+
+namespace splinepace::job {
+namespace {
+
+constexpr OptionInfo kIn{"in", "FILE", group_input,
+                         "points as CSV (x,y[,z][,tension,continuity,bias]) or JSON {\"points\": [...]}, or an SVG "
+                         "file (its path, --path-id); - for stdin"};
+constexpr OptionInfo kSvgPath{"svg-path", "DATA", group_input,
+                              "SVG path data (M, L, H, V, C, S, Q, T, Z) instead of --in; implies --curve bezier"};
+constexpr OptionInfo kPathId{"path-id", "ID", group_input, "the id of the path to use in an SVG --in file"};
+constexpr OptionInfo kSubpath{"subpath", "N", group_input, "the subpath (1-based) of a path with several"};
+constexpr OptionInfo kCurve{"curve", "NAME", group_curve,
+                            "natural (the paper's spline, default), catmull-rom, kochanek-bartels (TCB from the CSV "
+                            "columns), bezier (a control polygon P0,C,C,P1,... or an SVG path)"};
+constexpr OptionInfo kAlpha{"alpha", "A", group_curve,
+                            "Catmull-Rom / Kochanek-Bartels knot exponent: 0 uniform, 0.5 centripetal (default), 1 chordal"};
+constexpr OptionInfo kParam{"param", "NAME", group_curve,
+                            "the natural spline's knot intervals: chord (default, the paper's), centripetal, uniform"};
+constexpr OptionInfo kEnd{"end", "NAME", group_curve, "end condition: natural (default), clamped, periodic, not-a-knot"};
+constexpr OptionInfo kExtra{"extra", "NAME", group_curve,
+                            "the paper's additional point: none (default), last (the last input row is it), reflect "
+                            "(2 P_n - P_n-1)"};
+constexpr OptionInfo kStartTangent{"start-tangent", "X,Y[,Z]", group_curve, "clamped start tangent dP/dtau"};
+constexpr OptionInfo kEndTangent{"end-tangent", "X,Y[,Z]", group_curve, "clamped end tangent dP/dtau"};
+
+const std::vector<OptionInfo>& fit_table() {
+  static const std::vector<OptionInfo> t{kIn,   kSvgPath, kPathId, kSubpath, kCurve,        kAlpha,
+                                         kParam, kEnd,    kExtra,  kStartTangent, kEndTangent};
+  return t;
+}
+
+using Given = std::map<std::string, std::string>;
+
+/// The options as a map, refusing names that `table` does not have.
+Given collect(const OptionList& options, const std::vector<OptionInfo>& table) {
+  Given g;
+  for (const auto& [name, value] : options) {
+    bool known = false;
+    for (const OptionInfo& o : table) known = known || name == o.name;
+    if (!known) usage_error("unknown option --" + name + " (see --help)");
+    g[name] = value;
+  }
+  return g;
+}
+
+const std::string* find(const Given& g, const char* name) {
+  const auto it = g.find(name);
+  return it == g.end() ? nullptr : &it->second;
+}
+
+/// A value quoted for a message: at most 40 characters.
+std::string quote(std::string_view text) {
+  std::string q = "'";
+  for (std::size_t i = 0; i < text.size() && i < 40; ++i)
+    q += static_cast<unsigned char>(text[i]) < 32 || static_cast<unsigned char>(text[i]) == 127 ? '?' : text[i];
+  return q + (text.size() > 40 ? "...'" : "'");
+}
+
+template <class E, std::size_t N>
+E choose(const Given& g, const char* option, const names::Choices<E, N>& choices, E fallback) {
+  const std::string* v = find(g, option);
+  if (!v) return fallback;
+  for (const auto& [name, value] : choices)
+    if (*v == name) return value;
+  usage_error(std::string("--") + option + " " + quote(*v) + " is not one of " + names::listed(choices));
+}
+
+std::optional<double> number(const Given& g, const char* option) {
+  const std::string* v = find(g, option);
+  if (!v) return std::nullopt;
+  return parse_number(std::string("--") + option, *v);
+}
+
+std::vector<double> number_list(const Given& g, const char* option) {
+  const std::string* v = find(g, option);
+  std::vector<double> out;
+  if (!v) return out;
+  const std::string name = std::string("--") + option;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = v->find(',', start);
+    const std::string field = v->substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    double x = 0;
+    const auto r = detail::from_chars(field.data(), field.data() + field.size(), x);
+    if (field.empty() || r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(x))
+      usage_error(name + " " + quote(*v) + ": " + quote(field) + " is not a finite number");
+    out.push_back(x);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+InputSpec input_of(const Given& g) {
+  InputSpec in;
+  if (const auto* v = find(g, "in")) in.in = *v;
+  if (const auto* v = find(g, "svg-path")) in.svg_path = *v;
+  if (const auto* v = find(g, "path-id")) in.path_id = *v;
+  if (const auto* v = find(g, "subpath")) in.subpath = parse_whole("--subpath", *v, 1, 1000000);
+  return in;
+}
+
+FitSpec fit_of(const Given& g) {
+  FitSpec f;
+  f.curve = choose(g, "curve", names::curves, Curve::natural);
+  f.param = choose(g, "param", names::params, Parameterization::chord);
+  f.end = choose(g, "end", names::ends, EndCondition::natural);
+  f.extra = choose(g, "extra", names::extras, ExtraPoint::none);
+  f.start_tangent = number_list(g, "start-tangent");
+  f.end_tangent = number_list(g, "end-tangent");
+  if (const auto a = number(g, "alpha")) f.alpha = *a;
+  return f;
+}
+
+/// Rule options that belong to one rule only are refused with the others.
+Rule rule_of(const Given& g, const OptionInputs& inputs) {
+  const std::string rule = find(g, "rule") ? *find(g, "rule") : "uniform";
+  bool known = false;
+  for (const char* r : names::rules) known = known || rule == r;
+  if (!known) usage_error("--rule " + quote(rule) + " is not one of " + names::listed(names::rules));
+  const auto only = [&](const char* option, const char* owner) {
+    if (find(g, option) && rule != owner) usage_error(std::string("--") + option + " needs --rule " + owner);
+  };
+  only("positions", "positions");
+  only("increments", "increments");
+  only("increments-expr", "increments");
+  only("v0", "accel");
+  only("v1", "accel");
+  only("ease", "ease");
+  only("speed-expr", "speed");
+  only("features", "speed");
+  only("curv-measure", "curvature");
+  only("measure", "curvature");
+  only("floor", "curvature");
+  only("axis", "curvature");
+  if (rule == "uniform") return UniformRule{};
+  if (rule == "accel") return AccelRule{number(g, "v0").value_or(0.0), number(g, "v1").value_or(1.0)};
+  if (rule == "ease") {
+    const std::string* e = find(g, "ease");
+    if (!e) usage_error("--rule ease needs --ease NAME (a CSS easing function)");
+    return EaseRule{*e};
+  }
+  if (rule == "speed") {
+    SpeedRule s;
+    const std::string* e = find(g, "speed-expr");
+    if (e && inputs.speed) usage_error("--speed-expr and a speed function are two speeds: give one");
+    if (!e && !inputs.speed) usage_error("--rule speed needs --speed-expr EXPR");
+    if (e) s.expression = *e;
+    s.function = inputs.speed;
+    if (const std::string* f = find(g, "features")) s.features = inputs.features(*f);
+    return s;
+  }
+  if (rule == "curvature") {
+    CurvatureRule c;
+    c.options.quantity = choose(g, "measure", names::quantities, CurvatureQuantity::K);
+    c.options.measure = choose(g, "curv-measure", names::measures, CurvatureMeasure::length);
+    c.options.floor = number(g, "floor").value_or(0.0);
+    if (const std::string* a = find(g, "axis")) {
+      if (*a != "polyline" && *a != "exact") usage_error("--axis " + quote(*a) + " is not one of polyline, exact");
+      c.polyline_axis = *a == "polyline";
+    }
+    return c;
+  }
+  if (rule == "increments") {
+    const std::string* file = find(g, "increments");
+    const std::string* expr = find(g, "increments-expr");
+    if (!file == !expr) usage_error("--rule increments needs one of --increments FILE and --increments-expr EXPR");
+    IncrementsRule r;
+    if (file) r.values = inputs.numbers(*file);
+    else r.expression = *expr;
+    return r;
+  }
+  const std::string* file = find(g, "positions");
+  if (!file) usage_error("--rule positions needs --positions FILE");
+  return PositionsRule{inputs.numbers(*file)};
+}
+
+MethodSpec method_of(const Given& g) {
+  MethodSpec m;
+  m.method = choose(g, "method", names::methods, Method::exact);
+  if (const auto t = number(g, "tolerance")) m.tolerance = *t;
+  if (const auto* v = find(g, "m1")) m.paper.m1 = parse_whole("--m1", *v, 1, 1000000);
+  m.paper.length = choose(g, "length", names::lengths, LengthAxis::polyline);
+  m.paper.carry = choose(g, "carry", names::carries, Carry::euclid);
+  m.paper.correction = choose(g, "correction", names::corrections, Correction::param);
+  m.paper.gradient = choose(g, "grad", names::gradients, Gradient::implicit);
+  return m;
+}
+
+}  // namespace
+
+double parse_number(const std::string& option, const std::string& text) {
+  double v = 0;
+  const auto r = detail::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v))
+    usage_error(option + " " + quote(text) + " is not a finite number");
+  return v;
+}
+
+std::size_t parse_whole(const std::string& option, const std::string& text, std::size_t lo, std::size_t hi) {
+  double v = 0;
+  const auto r = detail::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v) ||
+      v != std::floor(v))
+    usage_error(option + " " + quote(text) + " is not a whole number");
+  if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+    usage_error(option + " " + text + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<std::size_t>(v);
+}
+
+const std::vector<OptionInfo>& sample_options() {
+  static const std::vector<OptionInfo> t = [] {
+    std::vector<OptionInfo> o = fit_table();
+    const std::vector<OptionInfo> more{
+        {"rule", "NAME", group_rule,
+         "uniform (constant speed, default), accel, ease, speed, curvature, increments, positions"},
+        {"count", "M", group_rule,
+         "samples M, first and last included (2..10^9); a rule file or --duration with --fps give it too"},
+        {"v0", "V", group_rule, "accel: speed at the start (relative units, default 0)"},
+        {"v1", "V", group_rule, "accel: speed at the end (relative units, default 1)"},
+        {"ease", "NAME", group_rule,
+         "ease: a CSS easing function: linear, ease, ease-in, ease-out, ease-in-out, cubic-bezier(x1,y1,x2,y2), "
+         "steps(n[,jump-start|jump-end|jump-none|jump-both|start|end]), step-start, step-end, linear(y [p%] [q%], ...)"},
+        {"speed-expr", "EXPR", group_rule,
+         "speed: v as an expression of s (fraction 0..1), S (arc length), K (eq. 5), kappa, x, y, z and the "
+         "--features columns"},
+        {"features", "FILE", group_rule, "speed: CSV with a column s (fraction 0..1) and named feature columns"},
+        {"increments", "FILE", group_rule,
+         "increments: d_1..d_{M-1}, one per line: u_1 = 0, u_{k+1} = u_k + d_k (M = lines + 1)"},
+        {"increments-expr", "EXPR", group_rule, "increments: d_i as an expression of i = 1..M-1 (needs --count)"},
+        {"positions", "FILE", group_rule, "positions: u_1..u_M, one per line"},
+        {"measure", "NAME", group_rule, "curvature: K (eq. 5, default) or kappa (the true curvature)"},
+        {"curv-measure", "NAME", group_rule,
+         "curvature: integrate against length (default) or dt (the parameter, the paper's step (a))"},
+        {"floor", "F", group_rule, "curvature: density m/mean(m) + F, so straight runs are not crossed in one jump"},
+        {"axis", "NAME", group_rule, "curvature: polyline (the paper's length axis) or exact (default: per method)"},
+        {"duration", "D", group_time, "duration D in seconds (adds time, speed, accel, vx, vy[, vz])"},
+        {"fps", "F", group_time, "frames per second F (M = round(D F) + 1 with --duration)"},
+        {"laps", "N", group_time, "closed paths: run the rule over N times the loop (adds a lap column)"},
+        {"method", "NAME", group_method,
+         "exact (to rounding, default), paper (the paper's sample method 2, 2D) or fast (a polynomial inverse with "
+         "a certified bound, --tolerance)"},
+        {"tolerance", "F", group_method,
+         "fast: the certified bound on |s - L| as a fraction of the ideal step L/(M-1), in [1e-15, 1] (default 1e-6)"},
+        {"threads", "N", group_method, "worker threads (default 0: one per core); the samples do not depend on it"},
+        {"m1", "N", group_paper, "sample method 1 points per segment, the polyline length axis (default 9)"},
+        {"length", "NAME", group_paper, "length axis: poly (default) or exact"},
+        {"carry", "NAME", group_paper, "distance carried past a data point: euclid (default), linear"},
+        {"correction", "NAME", group_paper, "end correction: param (default), index, none"},
+        {"grad", "NAME", group_paper, "slope from: implicit (default), implicit-local, parametric"},
+        {"columns", "LIST", group_output,
+         "the output's columns, comma-separated (default: all the run has): k, segment, t, tau, x, y, z, s, L, lap, "
+         "time, speed, accel, vx, vy, vz"},
+    };
+    o.insert(o.end(), more.begin(), more.end());
+    return o;
+  }();
+  return t;
+}
+
+const std::vector<OptionInfo>& measure_options() {
+  static const std::vector<OptionInfo> t = [] {
+    std::vector<OptionInfo> o = fit_table();
+    o.push_back({"m1", "N", group_output, "sample method 1 density: points per segment (default 9)"});
+    return o;
+  }();
+  return t;
+}
+
+const std::vector<OptionInfo>& implicit_options() {
+  static const std::vector<OptionInfo> t = [] {
+    std::vector<OptionInfo> o = fit_table();
+    o.push_back({"local", "", group_output,
+                 "segment start moved to the origin: F is then evaluated at (x - a0, y - b0)"});
+    return o;
+  }();
+  return t;
+}
+
+SampleSpec parse_sample_options(const OptionList& options, const OptionInputs& inputs) {
+  const Given g = collect(options, sample_options());
+  SampleSpec spec;
+  spec.input = input_of(g);
+  spec.fit = fit_of(g);
+  spec.method = method_of(g);
+  spec.rule = rule_of(g, inputs);
+  if (const auto* v = find(g, "count")) spec.count = parse_count(*v);
+  spec.duration = number(g, "duration");
+  spec.fps = number(g, "fps");
+  if (const auto* v = find(g, "laps")) spec.laps = parse_whole("--laps", *v, 1, 1000000000);
+  if (const auto* v = find(g, "threads")) spec.threads = static_cast<unsigned>(parse_whole("--threads", *v, 0, 256));
+  if (const auto* v = find(g, "columns")) {
+    if (v->empty()) usage_error("--columns needs at least one column name");
+    spec.columns = *v;
+  }
+  validate(spec);
+  return spec;
+}
+
+MeasureSpec parse_measure_options(const OptionList& options) {
+  const Given g = collect(options, measure_options());
+  MeasureSpec spec{input_of(g), fit_of(g)};
+  if (const auto* v = find(g, "m1")) spec.m1 = parse_whole("--m1", *v, 1, 1000000);
+  return spec;
+}
+
+ImplicitSpec parse_implicit_options(const OptionList& options) {
+  const Given g = collect(options, implicit_options());
+  ImplicitSpec spec{input_of(g), fit_of(g)};
+  if (const auto* v = find(g, "local")) {
+    if (*v != "true" && *v != "false") usage_error("--local takes no value");
+    spec.local = *v == "true";
+  }
+  return spec;
+}
+
+}  // namespace splinepace::job
