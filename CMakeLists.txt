@@ -46,12 +46,19 @@ if(SPLINEPACE_SANITIZE)
   target_link_options(splinepace_sanitizers INTERFACE -fsanitize=${SPLINEPACE_SANITIZE})
 endif()
 
+# A library target of the project: `name` (the file name), exported as splinepace::`export`, with
+# its public headers under `include_dir`.
+function(splinepace_library name export include_dir)
+  add_library(${name} ${ARGN})
+  add_library(splinepace::${export} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${export})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${include_dir}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endfunction()
+
 # ---- core library -------------------------------------------------------------------------
-add_library(splinepace ${SPLINEPACE_CORE_SOURCES})
-add_library(splinepace::splinepace ALIAS splinepace)
-target_include_directories(splinepace PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+splinepace_library(splinepace splinepace include ${SPLINEPACE_CORE_SOURCES})
 target_compile_features(splinepace PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(splinepace PUBLIC Threads::Threads)
@@ -63,34 +70,19 @@ target_link_libraries(splinepace PRIVATE $<BUILD_INTERFACE:splinepace_warnings>
 # ---- expressions (muParser): the speed and increments expressions of the rules ----------------
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
-add_library(splinepace_expr ${SPLINEPACE_EXPR_SOURCES})
-add_library(splinepace::expr ALIAS splinepace_expr)
-set_target_properties(splinepace_expr PROPERTIES EXPORT_NAME expr)
-target_include_directories(splinepace_expr PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/expr/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+splinepace_library(splinepace_expr expr expr/include ${SPLINEPACE_EXPR_SOURCES})
 target_link_libraries(splinepace_expr PUBLIC splinepace
                                       PRIVATE PkgConfig::MUPARSER $<BUILD_INTERFACE:splinepace_warnings>)
 
 # ---- the job layer: one sampling run (spec, options, run, sinks) for every front end ----------
 find_package(nlohmann_json 3 REQUIRED)
-add_library(splinepace_job ${SPLINEPACE_JOB_SOURCES})
-add_library(splinepace::job ALIAS splinepace_job)
-set_target_properties(splinepace_job PROPERTIES EXPORT_NAME job)
-target_include_directories(splinepace_job PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/job/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+splinepace_library(splinepace_job job job/include ${SPLINEPACE_JOB_SOURCES})
 target_compile_options(splinepace_job PRIVATE -fno-math-errno)
 target_link_libraries(splinepace_job PUBLIC splinepace splinepace_expr nlohmann_json::nlohmann_json
                                      PRIVATE $<BUILD_INTERFACE:splinepace_warnings>)
 
 # ---- I/O library (CSV, JSON, SVG input; sample files; plots): not part of the core -----------
-add_library(splinepace_io ${SPLINEPACE_IO_SOURCES})
-add_library(splinepace::io ALIAS splinepace_io)
-set_target_properties(splinepace_io PROPERTIES EXPORT_NAME io)
-target_include_directories(splinepace_io PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+splinepace_library(splinepace_io io io/include ${SPLINEPACE_IO_SOURCES})
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 target_link_libraries(splinepace_io PUBLIC splinepace splinepace_job nlohmann_json::nlohmann_json
                                     PRIVATE PkgConfig::TINYXML2 $<BUILD_INTERFACE:splinepace_warnings>)

@@ -22,6 +22,10 @@ if(SPLINEPACE_BUILD_TESTS)
   if(SPLINEPACE_BUILD_CLI)
     set(cli ";SPLINEPACE_CLI=$<TARGET_FILE:splinepace_cli>")
   endif()
+  # The README's pip install in a temporary venv (builds the module once more: a few minutes).
+  add_test(NAME PipInstall COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install.sh ${PROJECT_SOURCE_DIR}
+                                   ${CMAKE_CURRENT_BINARY_DIR}/pip-install)
+  set_tests_properties(PipInstall PROPERTIES TIMEOUT 1200)
   set_tests_properties(python PROPERTIES ENVIRONMENT
                        "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SPLINEPACE_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples${cli}")
 endif()

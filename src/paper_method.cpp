@@ -86,11 +86,11 @@ PaperResult place_paper(const ArcLengthTable<2>& table, std::span<const double> 
       const double sigma = lin >= 0 ? 1.0 : -1.0;
       // eq. (11): a3 dt^3 + (3 a3 t_p + a2) dt^2 + (3 a3 t_p^2 + 2 a2 t_p + a1) dt = sigma |M|.
       auto g11 = [&](double dt) { return sigma * (((a3 * dt + quad) * dt + lin) * dt) - m_abs; };
-      // Past the end of the last segment the walk runs on along its cubic, as the paper does,
-      // however far (paper-notes §5.12): the end correction takes the overshoot back, and the
-      // caller reports how far it went.
-      const bool extrapolate = i == last_segment && tp >= seg.h;
-      const double rem = extrapolate ? std::numeric_limits<double>::infinity() : seg.h - tp;
+      // On the last segment the step is solved on its cubic extended past its end, however far
+      // the walk runs, as the paper extrapolates it (paper-notes §5.12): the end correction takes
+      // the overshoot back, and the caller reports how far it went.
+      const bool last = i == last_segment;
+      const double rem = last ? std::numeric_limits<double>::infinity() : seg.h - tp;
       // The first bracket is the linear estimate |M| / |dc/dt|, not T: T is a length, the
       // parameter step is T / |dP/dt|, and with a parameter that is not chord length (Bézier
       // segments run over [0, 1]) a bracket of T could span the whole segment, past a turning
@@ -105,14 +105,21 @@ PaperResult place_paper(const ArcLengthTable<2>& table, std::span<const double> 
             overshoot = true;
             break;
           }
-          // The extrapolated cubic may turn back in this coordinate before it covers the step
-          // (its value then never reaches |M|): the walk cannot go on.
-          if (extrapolate && (doublings > 2100 || !std::isfinite(2.0 * hi)))
+          // The extended cubic turns back in this coordinate before it covers the step (its
+          // value never reaches |M|): before the segment's end, the step goes past it as past any
+          // data point (the carry below, then on along the extension); after it, the walk
+          // cannot go on.
+          if (last && (doublings > 2100 || !std::isfinite(2.0 * hi))) {
+            if (tp < seg.h) {
+              overshoot = true;
+              break;
+            }
             throw Error(ErrorCode::computation_failed,
                         "the paper's method cannot go on past P_n at sample " + std::to_string(k + 1) +
                             ": the last cubic, extrapolated, turns back in " + (in_x ? "x" : "y") +
                             " before it covers the step of eq. (11); use an additional point (--extra reflect) or "
                             "--method exact");
+          }
           lo = hi;
           hi = std::min(2.0 * hi, rem);
         }

@@ -137,6 +137,14 @@ std::vector<Case> cases() {
        {"sample", "--in", "{in}", "--count", "25", "--end", "clamped", "--start-tangent", "6,12", "--end-tangent", "6,-12",
         "--method", "paper", "--summary-only"},
        "0,0\n1,0\n", 0, "\"extrapolated\": 12"},
+      // Two samples on one Bézier segment: the step of eq. (11) in x runs past P_n, where the cubic
+      // turns back in x: the walk cannot go on.
+      {"the paper's walk past P_n on a cubic that turns back",
+       {"sample", "--svg-path", "M 0 0 C 4.2 6.4, -2.3 8.5, -7.3 4.3", "--count", "2", "--method", "paper"}, "", 1,
+       "the paper's method cannot go on past P_n at sample 2: the last cubic, extrapolated, turns back in x"},
+      {"the paper's walk far past P_n (first order, two samples on a curved segment): a warning",
+       {"sample", "--svg-path", "M 0 0 C 0.2 -2, -6.2 -6, -7.8 -6.7", "--count", "2", "--method", "paper"}, "", 0,
+       "2,1,1,"},
       {"increments 1e300 next to 1e-300", {"sample", "--in", "{dir}/tri.csv", "--rule", "increments", "--increments", "{in}"},
        "1e300\n1e-300\n1e300\n", 0, "k,segment"},
       {"speed zero somewhere", with(sample, {"--rule", "speed", "--speed-expr", "x"}), tri, 1, "the speed is 0 at arc length 0"},

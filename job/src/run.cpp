@@ -552,10 +552,14 @@ nlohmann::json run_paper(const SampleSpec& spec, const Plan& plan, const Path& p
   const std::size_t n = spline.path_segment_count();
   const double segment = table.segment_length(n < spline.segments().size() ? n : n - 1);
   const double overrun = res.raw_end_overshoot * table.path_length();
-  if (overrun > segment)
-    j["warnings"] = {"the paper's method ran past P_n by " + short_number(100.0 * res.raw_end_overshoot) +
-                     " % of the path length (more than a segment: " + short_number(overrun / segment) +
-                     " times the last one) before its end correction took it back; see paper.max_rel_spacing_error"};
+  if (overrun > segment) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the paper's method ran past P_n by %.3g %% of the path length (%.3g times the last segment) "
+                  "before its end correction took the samples back; see paper.max_rel_spacing_error",
+                  100.0 * res.raw_end_overshoot, overrun / segment);
+    j["warnings"] = {text};
+  }
   j["timings_ms"] = {{"fit", path.fit_ms() + path.table_ms()}, {"place", t_place}};
 
   const double dt = plan.duration ? *plan.duration / static_cast<double>(count - 1) : 1.0;

@@ -256,6 +256,15 @@ py::dict sample(const py::object& curve, const py::kwargs& kw) {
 
 py::object report(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
+/// measure() and implicit(): the command's report of the curve, as a dict.
+template <class Parse, class Report>
+py::object report_of(const py::object& curve, const py::kwargs& kw, Parse parse, Report make) {
+  Options o = options_of(kw);
+  add_input(o.list, curve);
+  const auto spec = parse(o.list);
+  return report(make(spec, read_points(curve, spec.input)));
+}
+
 std::string options_help(const std::vector<job::OptionInfo>& table) {
   std::string out, group;
   for (const job::OptionInfo& o : table) {
@@ -383,19 +392,12 @@ PYBIND11_MODULE(_core, m) {
          options_help(job::sample_options())).c_str());
 
   m.def("measure", [](const py::object& curve, const py::kwargs& kw) {
-        Options o = options_of(kw);
-        add_input(o.list, curve);
-        const job::MeasureSpec spec = job::parse_measure_options(o.list);
-        return report(job::measure_report(spec, read_points(curve, spec.input)));
+        return report_of(curve, kw, job::parse_measure_options, job::measure_report);
       }, py::arg("points") = py::none(), py::pos_only(),
       ("What `splinepace measure` prints, as a dict: the exact and polyline lengths and each segment's.\n" +
        options_help(job::measure_options())).c_str());
-
   m.def("implicit", [](const py::object& curve, const py::kwargs& kw) {
-        Options o = options_of(kw);
-        add_input(o.list, curve);
-        const job::ImplicitSpec spec = job::parse_implicit_options(o.list);
-        return report(job::implicit_report(spec, read_points(curve, spec.input)));
+        return report_of(curve, kw, job::parse_implicit_options, job::implicit_report);
       }, py::arg("points") = py::none(), py::pos_only(),
       ("What `splinepace implicit` prints, as a dict: each segment's coefficients and implicit form A..J.\n" +
        options_help(job::implicit_options())).c_str());

@@ -31,6 +31,20 @@ job::OptionList JobOptions::given() const {
   return out;
 }
 
+namespace {
+
+/// measure and implicit: the job layer's report of the curve, as JSON.
+template <class Parse, class Report>
+int write_report(const JobOptions& options, const std::string& out, Parse parse, Report report) {
+  const auto spec = parse(options.given());
+  const PointData data = io::read_input(spec.input);
+  refuse_overwriting_input(spec.input.in, out);
+  write_json(out, report(spec, data));
+  return 0;
+}
+
+}  // namespace
+
 Commands::Commands(CLI::App& app) {
   sample_ = app.add_subcommand("sample", "place samples on the spline by a rule");
   sample_options_.add(*sample_, job::sample_options());
@@ -65,20 +79,9 @@ int Commands::run() {
     return 0;
   }
   if (sample_->parsed()) return run_sample(sample_options_.given(), output_);
-  if (measure_->parsed()) {
-    const job::MeasureSpec spec = job::parse_measure_options(measure_options_.given());
-    const PointData data = io::read_input(spec.input);
-    refuse_overwriting_input(spec.input.in, measure_out_);
-    write_json(measure_out_, job::measure_report(spec, data));
-    return 0;
-  }
-  if (implicit_->parsed()) {
-    const job::ImplicitSpec spec = job::parse_implicit_options(implicit_options_.given());
-    const PointData data = io::read_input(spec.input);
-    refuse_overwriting_input(spec.input.in, implicit_out_);
-    write_json(implicit_out_, job::implicit_report(spec, data));
-    return 0;
-  }
+  if (measure_->parsed()) return write_report(measure_options_, measure_out_, job::parse_measure_options, job::measure_report);
+  if (implicit_->parsed())
+    return write_report(implicit_options_, implicit_out_, job::parse_implicit_options, job::implicit_report);
   return 2;
 }
 
