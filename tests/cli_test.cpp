@@ -749,7 +749,9 @@ TEST_F(Cli, PaperMethodOnOtherCurvesWithARunOut) {
                         2, "--extra needs an open path");
 }
 
-TEST_F(Cli, ThreadsGiveTheSameSamples) {
+// The output is byte-identical for any thread count, for every method: blocks of samples start
+// their march at fixed indices whatever worker takes them (200001 samples: four chunks).
+TEST_F(Cli, ThreadsGiveTheSameBytes) {
   std::string walk;
   double x = 0, y = 0;
   for (int i = 0; i < 500; ++i, x += 1.0 + 0.5 * std::sin(i), y += std::cos(1.7 * i)) {
@@ -758,15 +760,19 @@ TEST_F(Cli, ThreadsGiveTheSameSamples) {
     walk += buf;
   }
   const std::string in = write("walk.csv", walk);
-  const Result one = run({"sample", "--in", in, "--count", "200001", "--threads", "1", "--out", path("one.csv")});
-  const Result two = run({"sample", "--in", in, "--count", "200001", "--threads", "2", "--out", path("two.csv")});
-  ASSERT_EQ(one.status, 0) << one.err;
-  ASSERT_EQ(two.status, 0) << two.err;
-  const auto a = csv_rows(slurp(path("one.csv"))), b = csv_rows(slurp(path("two.csv")));
-  ASSERT_EQ(a.size(), b.size());
-  const double L = std::stod(a.back()[7]);
-  for (std::size_t k = 1; k < a.size(); k += 997) EXPECT_NEAR(std::stod(a[k][6]), std::stod(b[k][6]), 1e-12 * L) << k;
-  EXPECT_EQ(a.back(), b.back());
+  for (const char* method : {"exact", "fast", "paper"}) {
+    std::string first;
+    for (const char* threads : {"1", "2", "4"}) {
+      const std::string out = path(std::string(method) + threads + ".csv");
+      const Result r = run({"sample", "--in", in, "--count", "200001", "--fps", "100", "--method", method, "--threads",
+                            threads, "--out", out});
+      ASSERT_EQ(r.status, 0) << r.err;
+      const std::string text = slurp(out);
+      ASSERT_GT(text.size(), 200001u * 20);
+      if (first.empty()) first = text;
+      else EXPECT_TRUE(text == first) << method << " with " << threads << " threads differs from 1 thread";
+    }
+  }
 }
 
 // Rows are made in chunks of 65536 by several workers and written in order: across chunk

@@ -236,7 +236,8 @@ const std::vector<OptionInfo>& sample_options() {
          "steps(n[,jump-start|jump-end|jump-none|jump-both|start|end]), step-start, step-end, linear(y [p%] [q%], ...)"},
         {"speed-expr", "EXPR", group_rule,
          "speed: v as an expression of s (fraction 0..1), S (arc length), K (eq. 5), kappa, x, y, z and the "
-         "--features columns"},
+         "--features columns; constants pi, e; ^ is a power; functions sin cos tan asin acos atan atan2 sinh cosh "
+         "tanh exp ln log (natural) log10 log2 sqrt abs min max floor ceil"},
         {"features", "FILE", group_rule, "speed: CSV with a column s (fraction 0..1) and named feature columns"},
         {"increments", "FILE", group_rule,
          "increments: d_1..d_{M-1}, one per line: u_1 = 0, u_{k+1} = u_k + d_k (M = lines + 1)"},
