@@ -58,7 +58,16 @@ function(splinepace_library name export include_dir)
 endfunction()
 
 # ---- core library -------------------------------------------------------------------------
+# On x86-64 the kernels of the hot loops are compiled for AVX2 and AVX-512 too (target pragmas in
+# their files) and the processor's best is chosen at run time (include/splinepace/kernels.hpp).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(SPLINEPACE_DISPATCH ON)
+  list(APPEND SPLINEPACE_CORE_SOURCES ${SPLINEPACE_X86_KERNEL_SOURCES})
+endif()
 splinepace_library(splinepace splinepace include ${SPLINEPACE_CORE_SOURCES})
+if(SPLINEPACE_DISPATCH)
+  target_compile_definitions(splinepace PRIVATE SPLINEPACE_DISPATCH)
+endif()
 target_compile_features(splinepace PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(splinepace PUBLIC Threads::Threads)

@@ -8,3 +8,8 @@ target_link_libraries(splinepace_bench PRIVATE splinepace benchmark::benchmark_m
 # The same random walk as a CSV file, for timing the command from outside (scripts/end-to-end).
 add_executable(splinepace_walk write_walk.cpp)
 target_link_libraries(splinepace_walk PRIVATE splinepace benchmark::benchmark splinepace_warnings)
+# The Boost.Math composite as a program, timed from outside like the command (scripts/end-to-end),
+# compiled as its user would: -O2 -march=native.
+add_executable(splinepace_boost_walk boost_walk.cpp)
+target_link_libraries(splinepace_boost_walk PRIVATE splinepace Boost::headers splinepace_warnings)
+target_compile_options(splinepace_boost_walk PRIVATE -O2 -march=native)

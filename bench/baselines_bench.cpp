@@ -16,14 +16,13 @@
 #include <gsl/gsl_spline.h>
 
 #include <algorithm>
-#include <boost/math/quadrature/gauss_kronrod.hpp>
-#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "bench_curves.hpp"
+#include "boost_composite.hpp"
 #include "splinepace/arc_length.hpp"
 #include "splinepace/cubic_spline.hpp"
 #include "splinepace/placement.hpp"
@@ -33,54 +32,13 @@ namespace {
 
 constexpr std::size_t kPoints = 10000;
 
-// ---- Boost.Math: gauss_kronrod table + newton_raphson_iterate -------------------------------
-
-struct BoostComposite {
-  const splinepace::CubicSpline<2>& spline;
-  std::vector<double> cumulative;  // arc length at each knot
-  // The march: the previous sample's segment, parameter and arc length within the segment.
-  std::size_t seg_index = 0;
-  double t_prev = 0.0, s_prev = 0.0;
-
-  static double speed(const splinepace::Segment<2>& seg, double t) { return splinepace::norm(seg.first_derivative(t)); }
-  static double length(const splinepace::Segment<2>& seg, double a, double b, unsigned depth) {
-    return boost::math::quadrature::gauss_kronrod<double, 15>::integrate([&](double x) { return speed(seg, x); }, a, b,
-                                                                          depth, 1e-10);
-  }
-  explicit BoostComposite(const splinepace::CubicSpline<2>& s) : spline(s), cumulative{0.0} {
-    for (std::size_t i = 0; i < s.path_segment_count(); ++i)
-      cumulative.push_back(cumulative.back() + length(s.segments()[i], 0.0, s.segments()[i].h, 15));
-  }
-  /// Targets in increasing order: Newton from the previous sample, each s(t) the previous
-  /// arc length plus one (non-adaptive) 15-point Gauss-Kronrod rule over the short interval.
-  double tau_at(double target) {
-    if (target >= cumulative[seg_index + 1] || target < cumulative[seg_index]) {
-      const auto it = std::upper_bound(cumulative.begin(), cumulative.end() - 1, target);
-      seg_index = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, it - cumulative.begin() - 1));
-      t_prev = 0.0;
-      s_prev = 0.0;
-    }
-    const splinepace::Segment<2>& seg = spline.segments()[seg_index];
-    const double r = target - cumulative[seg_index];
-    const double guess = std::min(seg.h, t_prev + (r - s_prev) / std::max(speed(seg, t_prev), 1e-300));
-    std::uintmax_t iterations = 50;
-    const double a = t_prev, sa = s_prev;
-    const double t = boost::math::tools::newton_raphson_iterate(
-        [&](double x) { return std::make_pair(sa + length(seg, a, x, 5) - r, speed(seg, x)); }, guess, a, seg.h, 52,
-        iterations);
-    t_prev = t;
-    s_prev = sa + length(seg, a, t, 5);
-    return spline.knots()[seg_index] + t;
-  }
-};
-
 void BM_BaselineBoost(benchmark::State& state) {
   const bench::Walk walk(kPoints);
   const auto count = static_cast<std::size_t>(state.range(0));
   const auto targets = walk.uniform_targets(count);
   std::vector<double> tau(count);
   for (auto _ : state) {
-    BoostComposite boost_way(walk.spline);  // its table counts, as in BM_SplinepaceWholeJob
+    bench::BoostComposite boost_way(walk.spline);  // its table counts, as in BM_SplinepaceWholeJob
     for (std::size_t k = 0; k < count; ++k) tau[k] = boost_way.tau_at(targets[k]);
     benchmark::DoNotOptimize(tau.data());
   }

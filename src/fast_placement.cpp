@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "kernels/kernels.hpp"
 #include "splinepace/error.hpp"
 
 namespace splinepace {
@@ -294,38 +295,27 @@ void FastInverse<D>::place_sorted(std::span<const double> targets, std::span<Sam
   if (n == 0) return;
   if (!(targets[0] >= 0.0) || !(targets[n - 1] <= total))
     throw Error(ErrorCode::invalid_argument, "place_sorted: targets must lie in [0, path length]");
+  unsigned decreasing = 0;  // one pass without branches (it vectorizes)
+  for (std::size_t j = 1; j < n; ++j) decreasing |= static_cast<unsigned>(!(targets[j] >= targets[j - 1]));
+  if (decreasing) throw Error(ErrorCode::invalid_argument, "place_sorted: targets must be non-decreasing");
   std::size_t k = 0;
+  const kernels::FastPieceKernel<D> place_piece = kernels::active().fast<D>();
   // From the first target's piece (a binary search): a caller streaming chunks of a long
   // run would otherwise walk the pieces from the start for every chunk.
   for (std::size_t p = pieces ? piece_of(targets[0]) : 0; p < pieces && k < n; ++p) {
     const double end = p + 1 < pieces ? start_[p + 1] : total;
-    std::size_t last = k;
-    while (last < n && (targets[last] < end || p + 1 == pieces)) {
-      if (last > 0 && !(targets[last] >= targets[last - 1]))
-        throw Error(ErrorCode::invalid_argument, "place_sorted: targets must be non-decreasing");
-      ++last;
+    // The piece's targets: from k up to the first at or past its end, found by galloping.
+    std::size_t last = n;
+    if (p + 1 < pieces) {
+      std::size_t step = 1;
+      while (k + step < n && targets[k + step] < end) step *= 2;
+      const auto from = targets.begin() + static_cast<std::ptrdiff_t>(k + step / 2);
+      const auto to = targets.begin() + static_cast<std::ptrdiff_t>(std::min(n, k + step));
+      last = k < n && targets[k] >= end ? k : static_cast<std::size_t>(std::lower_bound(from, to, end) - targets.begin());
     }
-    const Segment<D>& seg = spline.segments()[segment_[p]];
-    const double m = mid_[p], ih = inv_half_[p], knot = spline.knots()[segment_[p]];
-    const double lo = range_[p][0], hi = range_[p][1];  // the piece's parameters, as measured
-    const double* c = coeff_[p].data();
-    // The parameters first, in blocks, in a loop that vectorizes (one polynomial per lane);
-    // then the samples.
-    constexpr std::size_t block = 64;
-    for (std::size_t first = k; first < last; first += block) {
-      const std::size_t count = std::min(block, last - first);
-      alignas(64) std::array<double, block> param;
-      for (std::size_t j = 0; j < count; ++j) {
-        const double u = (targets[first + j] - m) * ih;
-        double t = c[fast_inverse_terms - 1];
-        for (std::size_t i = fast_inverse_terms - 1; i-- > 0;) t = t * u + c[i];
-        param[j] = std::min(std::max(t, lo), hi);
-      }
-      for (std::size_t j = 0; j < count; ++j) {
-        const double t = param[j], target = targets[first + j];
-        out[first + j] = {segment_[p], t, knot + t, seg.position(t), target, target};
-      }
-    }
+    const kernels::FastPiece<D> piece{&spline.segments()[segment_[p]], segment_[p], spline.knots()[segment_[p]], mid_[p],
+                                      inv_half_[p], range_[p][0], range_[p][1], coeff_[p].data()};
+    place_piece(piece, targets.data() + k, last - k, out.data() + k);
     k = last;
   }
   // The ends are the data points themselves (0 can only lead, the total only trail).

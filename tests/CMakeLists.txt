@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(splinepace_tests
   job_test.cpp
+  kernels_test.cpp
   worker_pool_test.cpp
   arc_length_test.cpp
   cubic_spline_test.cpp
@@ -58,3 +59,11 @@ add_test(NAME InstallAndConsume
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DCXX=${CMAKE_CXX_COMPILER}
                  -DSANITIZE=${SPLINEPACE_SANITIZE} -DPYTHON=$<$<BOOL:${SPLINEPACE_BUILD_PYTHON}>:${Python3_EXECUTABLE}>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+
+# The portable build (no -march=native) runs anywhere: AVX and AVX-512 code only in the kernels'
+# internal functions (src/kernels/), never in a merged inline function.
+if(SPLINEPACE_DISPATCH AND NOT SPLINEPACE_NATIVE)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME PortableCodeStaysPortable
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/isa_check.py $<TARGET_OBJECTS:splinepace>)
+endif()

@@ -192,6 +192,12 @@ MethodSpec method_of(const Given& g) {
   MethodSpec m;
   m.method = choose(g, "method", names::methods, Method::exact);
   if (const auto t = number(g, "tolerance")) m.tolerance = *t;
+  if (const auto* v = find(g, "verify")) {
+    if (*v != "true" && *v != "false") usage_error("--verify takes no value");
+    m.verify = *v == "true";
+    if (m.verify && m.method != Method::fast)
+      usage_error("--verify needs --method fast (the exact method's s is measured, the paper's is its own)");
+  }
   if (const auto* v = find(g, "m1")) m.paper.m1 = parse_whole("--m1", *v, 1, 1000000);
   m.paper.length = choose(g, "length", names::lengths, LengthAxis::polyline);
   m.paper.carry = choose(g, "carry", names::carries, Carry::euclid);
@@ -256,6 +262,8 @@ const std::vector<OptionInfo>& sample_options() {
          "a certified bound, --tolerance)"},
         {"tolerance", "F", group_method,
          "fast: the certified bound on |s - L| as a fraction of the ideal step L/(M-1), in [1e-15, 1] (default 1e-6)"},
+        {"verify", "", group_method,
+         "fast: measure every sample's s exactly (slower); without it s is the target, within the certified bound"},
         {"threads", "N", group_method, "worker threads (default 0: one per core); the samples do not depend on it"},
         {"m1", "N", group_paper, "sample method 1 points per segment, the polyline length axis (default 9)"},
         {"length", "NAME", group_paper, "length axis: poly (default) or exact"},

@@ -442,47 +442,65 @@ nlohmann::json run_walk(const SampleSpec& spec, const Plan& plan, const Path& pa
   }
   // One block: locate the targets, place them in one batch when they do not decrease (one at a
   // time otherwise), each block with a fresh march, then add the extras.
+  const bool closed = spline.closed();
+  const bool verify = spec.method.verify;
   const auto fill = [&](unsigned part, std::size_t first, std::size_t n, ChunkColumns* columns, std::size_t offset) {
     Scratch& sc = scratch[part];
-    for (std::size_t j = 0; j < n; ++j) {
-      sc.at[j] = locate_target(fraction(first + j), first + j, count, laps, length, spline.closed());
-      sc.targets[j] = sc.at[j].within;
+    double* targets = sc.targets.data();
+    bool sorted = true;
+    if (!closed) {
+      // An open path: the fractions were checked before any output (the uniform rule's are in
+      // [0, 1] by construction); one a few ulps past an end is the end.
+      for (std::size_t j = 0; j < n; ++j) {
+        const double q = fraction(first + j);
+        targets[j] = std::clamp(q, 0.0, 1.0) * length;
+      }
+      if (!stream) sorted = std::is_sorted(targets, targets + n);
+    } else {
+      for (std::size_t j = 0; j < n; ++j) {
+        sc.at[j] = locate_target(fraction(first + j), first + j, count, laps, length, true);
+        targets[j] = sc.at[j].within;
+      }
+      sorted = std::is_sorted(targets, targets + n);
     }
-    const std::span<const double> targets(sc.targets.data(), n);
+    const std::span<const double> in(targets, n);
     const std::span<Sample<D>> out(sc.samples.data(), n);
-    const bool sorted = std::is_sorted(targets.begin(), targets.end());
     if (fast) {
       if (sorted) {
-        inverse->place_sorted(targets, out);
+        inverse->place_sorted(in, out);
       } else {
         FastPlacer<D> placer(*inverse);
-        for (std::size_t j = 0; j < n; ++j) out[j] = placer.place(targets[j]);
+        for (std::size_t j = 0; j < n; ++j) out[j] = placer.place(in[j]);
       }
-      // The fast method's s is the target; the summary reports the error measured exactly.
-      for (std::size_t j = 0; j < n; ++j) out[j].s = table.length_at(SegmentParam{out[j].segment, out[j].t});
+      // The fast method's s is the target, within the certified bound; --verify measures it.
+      if (verify)
+        for (std::size_t j = 0; j < n; ++j) out[j].s = table.length_at(SegmentParam{out[j].segment, out[j].t});
     } else if (sorted) {
-      place_exact_sorted<D>(table, targets, out);
+      place_exact_sorted<D>(table, in, out);
     } else {
       ExactPlacer<D> placer(table);
-      for (std::size_t j = 0; j < n; ++j) out[j] = placer.place(targets[j]);
+      for (std::size_t j = 0; j < n; ++j) out[j] = placer.place(in[j]);
     }
     double worst = 0.0;
-    for (std::size_t j = 0; j < n; ++j) {
-      worst = std::max(worst, std::fabs(out[j].s - out[j].target));
-      if (!columns) continue;
-      Extras<D> x;
-      add_extras(first + j + 1, sc.at[j], out[j], x);
-      columns->set(offset + j, first + j + 1, out[j], x);
-    }
+    for (std::size_t j = 0; j < n; ++j) worst = std::max(worst, std::fabs(out[j].s - out[j].target));
+    if (columns)
+      for (std::size_t j = 0; j < n; ++j) {
+        Extras<D> x;
+        add_extras(first + j + 1, closed ? sc.at[j] : Placement{out[j].target, out[j].target, 1}, out[j], x);
+        columns->set(offset + j, first + j + 1, out[j], x);
+      }
     return worst;
   };
-  const double max_error = emit(count, set, selection, pool, sink, fill);
+  // Without --verify the fast method's own error is its certified bound.
+  const double measured = emit(count, set, selection, pool, sink, fill);
+  const double max_error = fast && !verify ? inverse->error_bound() : measured;
 
   nlohmann::json j = path.summary();
   j["rule"] = rule_summary(spec, plan);
   j["method"] = method_name(spec.method.method);
   if (fast)
     j["fast"] = {{"tolerance_rel_step", spec.method.tolerance},
+                 {"verified", verify},
                  {"error_bound", inverse->error_bound()},
                  {"error_bound_rel_step", inverse->error_bound() / step},
                  {"pieces", inverse->piece_count()},

@@ -92,6 +92,7 @@ def sample(
     # method
     method: Optional[str] = None,
     tolerance: Optional[Number] = None,
+    verify: Optional[bool] = None,
     threads: Optional[Union[int, str]] = None,
     # the paper's method
     m1: Optional[Union[int, str]] = None,

@@ -91,6 +91,7 @@ const char* method_name(Method m);
 struct MethodSpec {
   Method method = Method::exact;
   double tolerance = 1e-6;  ///< fast: the bound on |s - L| as a fraction of the ideal step L/(M-1)
+  bool verify = false;      ///< fast: measure each sample's s exactly (else s is the target, within the bound)
   PaperOptions paper;       ///< paper; its m1 is also the curvature rule's polyline axis
 };
 
