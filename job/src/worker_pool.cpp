@@ -4,6 +4,21 @@
 #include <system_error>
 
 namespace splinepace::job {
+namespace {
+
+/// Spins while `busy()` for up to about 50 microseconds; returns whether it stopped being busy.
+template <class Busy>
+bool spin(Busy busy) {
+  for (int i = 0; i < 20000; ++i) {
+    if (!busy()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+  return !busy();
+}
+
+}  // namespace
 
 WorkerPool::WorkerPool(unsigned workers) : workers_(std::max(1u, workers)), errors_(workers_) {
   for (unsigned part = 1; part < workers_; ++part) {
@@ -20,6 +35,7 @@ WorkerPool::~WorkerPool() {
   {
     const std::lock_guard lock(mutex_);
     stopping_ = true;
+    generation_.fetch_add(1);
   }
   start_.notify_all();
   for (std::thread& t : threads_) t.join();
@@ -28,12 +44,15 @@ WorkerPool::~WorkerPool() {
 void WorkerPool::serve(unsigned part) {
   std::size_t seen = 0;
   for (;;) {
+    if (!spin([&] { return generation_.load(std::memory_order_acquire) == seen; })) {
+      std::unique_lock lock(mutex_);
+      start_.wait(lock, [&] { return generation_.load(std::memory_order_relaxed) != seen; });
+    }
     const std::function<void(unsigned)>* job;
     {
-      std::unique_lock lock(mutex_);
-      start_.wait(lock, [&] { return stopping_ || generation_ != seen; });
+      const std::lock_guard lock(mutex_);
       if (stopping_) return;
-      seen = generation_;
+      seen = generation_.load(std::memory_order_relaxed);
       job = job_;
     }
     std::exception_ptr error;
@@ -42,9 +61,11 @@ void WorkerPool::serve(unsigned part) {
     } catch (...) {
       error = std::current_exception();
     }
-    const std::lock_guard lock(mutex_);
     errors_[part] = error;
-    if (--running_ == 0) done_.notify_one();
+    if (running_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      const std::lock_guard lock(mutex_);  // the waiter checks under the lock: no lost wake-up
+      done_.notify_one();
+    }
   }
 }
 
@@ -52,18 +73,20 @@ void WorkerPool::run(const std::function<void(unsigned)>& job) {
   {
     const std::lock_guard lock(mutex_);
     job_ = &job;
-    running_ = workers_ - 1;
-    ++generation_;
+    running_.store(workers_ - 1, std::memory_order_relaxed);
+    generation_.fetch_add(1, std::memory_order_release);
   }
-  start_.notify_all();
+  if (workers_ > 1) start_.notify_all();
   try {
     job(0);
     errors_[0] = nullptr;
   } catch (...) {
     errors_[0] = std::current_exception();
   }
-  std::unique_lock lock(mutex_);
-  done_.wait(lock, [&] { return running_ == 0; });
+  if (!spin([&] { return running_.load(std::memory_order_acquire) != 0; })) {
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [&] { return running_.load(std::memory_order_acquire) == 0; });
+  }
   for (const std::exception_ptr& e : errors_)
     if (e) std::rethrow_exception(e);
 }

@@ -1,8 +1,10 @@
-// A fixed set of threads that run one job at a time, each on its own part: a run
-// places (and a sink formats) a chunk of samples per job, so the threads are started once per run
-// rather than once per chunk.
+// A fixed set of threads that run one job at a time, each on its own part: a run places (and a
+// sink formats) a chunk of samples per job, so the threads are started once per run rather than
+// once per chunk. Between jobs the threads spin briefly before they sleep: waking a sleeping
+// thread costs tens of microseconds on a virtual machine, a few per cent of a chunk's work.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -35,8 +37,8 @@ class WorkerPool {
   std::mutex mutex_;
   std::condition_variable start_, done_;
   const std::function<void(unsigned)>* job_ = nullptr;
-  std::size_t generation_ = 0;  // jobs started
-  unsigned running_ = 0;        // threads still on the current job
+  std::atomic<std::size_t> generation_{0};  // jobs started (changed under mutex_, read by spinners)
+  std::atomic<unsigned> running_{0};        // threads still on the current job
   bool stopping_ = false;
   std::vector<std::exception_ptr> errors_;
 };

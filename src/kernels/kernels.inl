@@ -8,29 +8,12 @@
 
 namespace {
 
-// ---- square roots of a block ----------------------------------------------------------------
+// ---- inverse square roots of a block --------------------------------------------------------
 
 #ifdef SPLINEPACE_KERNEL_AVX512
-/// sqrt(x[i]) for x in [1e-290, 1e290] (other values give garbage the callers reject): the
-/// 14-bit estimate of 1/sqrt, one Newton step (28 bits), s = x y, and one Newton step on s
-/// with the residual x - s^2 exact by FMA: within an ulp or two of the rounded root, at a
-/// fraction of the divider's cost.
-void sqrt_block(double* x, double* out, std::size_t n) {  // (x not const: GCC 12 takes a const pointer to unset storage for a read)
-  const __m512d half = _mm512_set1_pd(0.5), three_halves = _mm512_set1_pd(1.5);
-  std::size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
-    const __m512d v = _mm512_loadu_pd(x + i);
-    __m512d y = _mm512_maskz_rsqrt14_pd(0xff, v);  // (unmasked, GCC 12 warns of an undefined operand)
-    const __m512d hv = _mm512_mul_pd(half, v);
-    y = _mm512_mul_pd(y, _mm512_fnmadd_pd(hv, _mm512_mul_pd(y, y), three_halves));
-    const __m512d s = _mm512_mul_pd(v, y);
-    const __m512d r = _mm512_fnmadd_pd(s, s, v);
-    _mm512_storeu_pd(out + i, _mm512_fmadd_pd(_mm512_mul_pd(half, y), r, s));
-  }
-  for (; i < n; ++i) out[i] = std::sqrt(x[i]);
-}
-/// 1/sqrt(x[i]) likewise: the estimate and two Newton steps (a few ulps).
-void rsqrt_block(double* x, double* out, std::size_t n) {
+/// 1/sqrt(x[i]) for x in [1e-290, 1e290] (other values give garbage the callers reject): the
+/// 14-bit estimate and two Newton steps (a few ulps), at a fraction of the divider's cost.
+void rsqrt_block(double* x, double* out, std::size_t n) {  // (x not const: GCC 12 takes a const pointer to unset storage for a read)
   const __m512d half = _mm512_set1_pd(0.5), three_halves = _mm512_set1_pd(1.5);
   std::size_t i = 0;
   for (; i + 8 <= n; i += 8) {
@@ -44,9 +27,6 @@ void rsqrt_block(double* x, double* out, std::size_t n) {
   for (; i < n; ++i) out[i] = 1.0 / std::sqrt(x[i]);
 }
 #else
-void sqrt_block(double* x, double* out, std::size_t n) {  // (x not const: GCC 12 takes a const pointer to unset storage for a read)
-  for (std::size_t i = 0; i < n; ++i) out[i] = std::sqrt(x[i]);
-}
 void rsqrt_block(double* x, double* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) out[i] = 1.0 / std::sqrt(x[i]);
 }
@@ -85,22 +65,24 @@ static_assert(max_panel_block % lanes == 0);
 /// it has no usable Hermite seed (dt/ds is infinite there), and coordinates near the 1e+-150
 /// limits need the march's tests in units of the width: `ok` is 0 and the march takes them.
 struct Setups {
-  static constexpr std::size_t size = max_block;
+  static constexpr std::size_t size = 256;  // panels set up at once (a block's are done in turns)
   std::size_t count = 0;
   alignas(64) std::array<std::size_t, size> panel, begin, end;
-  alignas(64) std::array<double, size> a, b, s_a, ell, m0, q2h, q3, q4, q5;
+  alignas(64) std::array<double, size> a, b, s_a, ell, inv_ell, inv_width, floor, m0, q2h, q3, q4, q5;
   alignas(64) std::array<unsigned, size> ok;
 };
 
-/// The block's panels: each run of targets inside one panel gets a setup; the ends (the data
-/// points themselves) and targets at a panel's start are marked for the march. A panel with few
-/// targets has long intervals between its seeds: those take the 8-point rule (place_run).
+/// The block's panels from target k on, up to Setups::size of them: each run of targets inside
+/// one panel gets a setup; the ends (the data points themselves) and targets at a panel's start
+/// are marked for the march. A panel with few targets has long intervals between its seeds: those
+/// take the 8-point rule (place_run). Returns the target after the last run.
 template <int D>
-void find_panels(const ArcLengthTable<D>& tab, const double* targets, std::size_t n, bool* redo, Setups& s) {
+std::size_t find_panels(const ArcLengthTable<D>& tab, const double* targets, std::size_t k, std::size_t n, bool* redo,
+                        Setups& s) {
   const double total = tab.path_length();
-  std::size_t p = tab.panel_of_length(targets[0]), k = 0;
+  std::size_t p = tab.panel_of_length(targets[k]);
   s.count = 0;
-  while (k < n) {
+  while (k < n && s.count < Setups::size) {
     const double L = targets[k];
     if (L == 0.0 || L == total) {
       redo[k++] = true;
@@ -127,7 +109,7 @@ void find_panels(const ArcLengthTable<D>& tab, const double* targets, std::size_
     k = e;
   }
   // The panels' data, then the setups in a loop over the panels.
-  static thread_local std::array<double, Setups::size * 3 * D> coeff;  // a1, a2, a3 per coordinate
+  alignas(64) std::array<double, Setups::size * 3 * D> coeff;  // a1, a2, a3 per coordinate
   for (std::size_t r = 0; r < s.count; ++r) {
     const std::size_t pr = s.panel[r];
     s.a[r] = tab.panel_start(pr);
@@ -172,6 +154,10 @@ void find_panels(const ArcLengthTable<D>& tab, const double* targets, std::size_
     s.q3[r] = 10.0 * r0 - 4.0 * r1 + 0.5 * r2;
     s.q4[r] = -15.0 * r0 + 7.0 * r1 - r2;
     s.q5[r] = 6.0 * r0 - 3.0 * r1 + 0.5 * r2;
+    s.inv_ell[r] = 1.0 / ell;
+    s.inv_width[r] = 1.0 / width;
+    // The rounding floor of a step, in units of the width (as in ExactPlacer::place).
+    s.floor[r] = DBL_EPSILON * std::max(std::fabs(b), width) / width;
     const double mean_speed = ell / width;
     const auto finite = [](double x) { return static_cast<unsigned>(std::fabs(x) <= DBL_MAX); };
     s.ok[r] = moderate(width) & moderate(ell) & static_cast<unsigned>(sqa > 1e-290) & static_cast<unsigned>(sqa < 1e290) &
@@ -179,6 +165,7 @@ void find_panels(const ArcLengthTable<D>& tab, const double* targets, std::size_
               static_cast<unsigned>(va > 1e-3 * mean_speed) & static_cast<unsigned>(vb > 1e-3 * mean_speed) &
               finite(s.q3[r]) & finite(s.q4[r]) & finite(s.q5[r]) & finite(c0) & finite(c1);
   }
+  return k;
 }
 
 /// The batch for targets [0, count) of setup r, all strictly inside its panel; marks in `redo`
@@ -190,12 +177,10 @@ void place_run(const ArcLengthTable<D>& tab, const Setups& setup, std::size_t r,
   const std::size_t seg_index = tab.panel_segment(setup.panel[r]);
   const Segment<D>& seg = spline.segments()[seg_index];
   const double a = setup.a[r], b = setup.b[r], width = b - a;
-  const double s_a = setup.s_a[r], ell = setup.ell[r];
+  const double s_a = setup.s_a[r];
   const double knot = spline.knots()[seg_index];
   const double m0 = setup.m0[r], q2h = setup.q2h[r], q3 = setup.q3[r], q4 = setup.q4[r], q5 = setup.q5[r];
-  const double inv_ell = 1.0 / ell, inv_width = 1.0 / width;
-  // Rounding floor of the step, in units of the width (as in ExactPlacer::place).
-  const double floor = DBL_EPSILON * std::max(std::fabs(b), width) * inv_width;
+  const double inv_ell = setup.inv_ell[r], inv_width = setup.inv_width[r], floor = setup.floor[r];
   // P' = p1 + t (p2 + t p3), P'' = q1 + t q2 and the constant third derivative q2, per
   // coordinate, on plain numbers so that the loops below stay short.
   std::array<double, D> p1, p2, p3, q1, q2;
@@ -206,21 +191,11 @@ void place_run(const ArcLengthTable<D>& tab, const Setups& setup, std::size_t r,
     q1[c] = 2.0 * seg.a[2][c];
     q2[c] = 6.0 * seg.a[3][c];
   }
-  const auto speed_sq = [&](double t) {
-    double sq = 0.0;
-    for (int c = 0; c < D; ++c) {
-      const double d = p1[c] + t * (p2[c] + t * p3[c]);
-      sq += d * d;
-    }
-    return sq;
-  };
+
   const auto in_range = [](double sq) { return static_cast<unsigned>(sq > 1e-290) & static_cast<unsigned>(sq < 1e290); };
-  constexpr auto xi = GaussLegendre4::node;
-  constexpr auto wt = GaussLegendre4::weight;
   // `knots[i + 1]` is sample i's seed, knots[0] the panel start.
-  alignas(64) std::array<double, max_panel_block + 1> knots;
-  alignas(64) std::array<double, 4 * max_panel_block> squares, roots;
-  alignas(64) std::array<double, max_panel_block> local, param, residual, seed_sq, seed_inv_v;
+  alignas(64) std::array<double, max_panel_block + lanes> knots;
+  alignas(64) std::array<double, max_panel_block> local, param, residual;
   alignas(64) std::array<unsigned, max_panel_block> accepted;
   // The loops run over whole vectors (`padded`, a multiple of 8 lanes, the last target
   // repeated): a panel holds a few dozen targets, and scalar remainders would cost as much as
@@ -236,59 +211,81 @@ void place_run(const ArcLengthTable<D>& tab, const Setups& setup, std::size_t r,
     const double y = x * (m0 + x * (q2h + x * (q3 + x * (q4 + x * q5))));
     knots[i + 1] = std::min(std::max(a + width * y, a), b);
   }
-  // The 4-point rule from the previous seed (a signed length where seeds are out of order):
-  // the squared speeds first. `out_of_range` collects squares that under- or overflow
-  // (coordinates beyond ~1e145), `too_long` intervals longer than 1/8 of the panel, where the
-  // 8-point rule is needed.
-  unsigned out_of_range = 0, too_long = 0;
-  for (std::size_t i = 0; i < padded; ++i) {
-    const double t0 = knots[i], t1 = knots[i + 1];
-    const double half = 0.5 * (t1 - t0), mid = 0.5 * (t0 + t1);
-    double* g = squares.data() + 4 * i;
-    g[0] = speed_sq(mid + half * xi[0]);
-    g[1] = speed_sq(mid + half * xi[1]);
-    g[2] = speed_sq(mid + half * xi[2]);
-    g[3] = speed_sq(mid + half * xi[3]);
-    out_of_range |= (in_range(g[0]) & in_range(g[1]) & in_range(g[2]) & in_range(g[3])) ^ 1u;
-    too_long |= static_cast<unsigned>(std::fabs(t1 - t0) > 0.125 * width);
-  }
-  if (out_of_range) {  // ExactPlacer, which then uses norm()
-    std::fill(redo, redo + count, true);
-    return;
-  }  // ExactPlacer, which then uses norm()
-  sqrt_block(squares.data(), roots.data(), 4 * padded);
-  for (std::size_t i = 0; i < padded; ++i) {
-    const double half = 0.5 * (knots[i + 1] - knots[i]);
-    const double* root = roots.data() + 4 * i;
-    local[i] = half * (wt[0] * (root[0] + root[3]) + wt[1] * (root[1] + root[2]));
-  }
-  if (too_long)  // few targets in the panel
-    for (std::size_t i = 0; i < count; ++i)
-      if (std::fabs(knots[i + 1] - knots[i]) > 0.125 * width) local[i] = gauss_arc_length(seg, knots[i], knots[i + 1]);
-  for (std::size_t i = 1; i < count; ++i) local[i] += local[i - 1];  // arc length from the panel start
-  // One step from (t0, f0 = s(t0) - L): solves the fourth-order Taylor model of f by series
-  // reversion; `ok` when the step is short and its predicted error below rounding. `inv_v` is
-  // 1/|P'(t0)|.
-  const auto step = [&](double t0, double f0, double sq, double inv_v, double& t, double& res) __attribute__((always_inline)) {
-    // v and its derivatives from g = |P'|^2: g' = 2 P'.P'', g'' = 2 (|P''|^2 + P'.P'''),
-    // g''' = 6 P''.P'''.
-    double d12 = 0.0, d22 = 0.0, d13 = 0.0, d23 = 0.0;
+  // v = |P'| and its first four derivatives at every node (the run's start and the seeds), from
+  // g = |P'|^2: g' = 2 P'.P'', g'' = 2 (|P''|^2 + P'.P'''), g''' = 6 P''.P''', g'''' = 6 |P'''|^2
+  // (P is cubic): the steps need
+  // them, and so does the arc length between neighbouring nodes below.
+  // Whole vectors here too: the nodes 0..padded and the last repeated to a multiple of 8.
+  const std::size_t nodes = padded + lanes;
+  std::fill(knots.begin() + static_cast<std::ptrdiff_t>(padded) + 1, knots.begin() + static_cast<std::ptrdiff_t>(nodes),
+            knots[padded]);
+  alignas(64) std::array<double, max_panel_block + lanes> sq, inv_v, v0, v1, v2, v3, v4;
+  double p3_sq = 0.0;  // |P'''|^2, constant on the segment
+  for (int c = 0; c < D; ++c) p3_sq += q2[c] * q2[c];
+  unsigned out_of_range = 0;
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const double t = knots[i];
+    double g = 0.0, d12 = 0.0, d22 = 0.0, d13 = 0.0, d23 = 0.0;
     for (int c = 0; c < D; ++c) {
-      const double d1 = p1[c] + t0 * (p2[c] + t0 * p3[c]), d2 = q1[c] + t0 * q2[c];
+      const double d1 = p1[c] + t * (p2[c] + t * p3[c]), d2 = q1[c] + t * q2[c];
+      g += d1 * d1;
       d12 += d1 * d2;
       d22 += d2 * d2;
       d13 += d1 * q2[c];
       d23 += d2 * q2[c];
     }
-    const double v = sq * inv_v;
-    const double v1 = d12 * inv_v;
-    const double v2 = (d22 + d13 - v1 * v1) * inv_v;
-    const double v3 = 3.0 * (d23 - v1 * v2) * inv_v;
+    sq[i] = g;
+    v1[i] = d12;  // the dot products until the inverse speed is known
+    v2[i] = d22 + d13;
+    v3[i] = d23;
+    out_of_range |= in_range(g) ^ 1u;
+  }
+  if (out_of_range) {  // coordinates beyond ~1e145: ExactPlacer, which then uses norm()
+    std::fill(redo, redo + count, true);
+    return;
+  }
+  rsqrt_block(sq.data(), inv_v.data(), nodes);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const double iv = inv_v[i];
+    v0[i] = sq[i] * iv;
+    v1[i] *= iv;
+    v2[i] = (v2[i] - v1[i] * v1[i]) * iv;
+    v3[i] = 3.0 * (v3[i] - v1[i] * v2[i]) * iv;
+    v4[i] = (3.0 * p3_sq - 4.0 * v1[i] * v3[i] - 3.0 * v2[i] * v2[i]) * iv;  // 2 v v'''' = g'''' - 8 v' v''' - 6 v''^2
+  }
+  // The arc length from each node to the next (a signed length where seeds are out of order):
+  // the two-point Hermite rule on v and its derivatives up to the fourth at both ends, exact for
+  // degree 9 with no square root beyond the nodes' own:
+  //   int_0^h v = h/2 (v(0) + v(h)) + h^2/9 (v'(0) - v'(h)) + h^3/72 (v''(0) + v''(h))
+  //               + h^4/1008 (v'''(0) - v'''(h)) + h^5/30240 (v''''(0) + v''''(h)).
+  // On gaps up to 1/8 of a panel the 8-point rule accepts it errs no more than the 4-point
+  // Gauss rule does there (arc_length.hpp): checked on the speed sqrt((t - x0)^2 + y0^2) of a
+  // near cusp, singularities on either side and at either end of the widest accepted panel,
+  // both rules within 1.3e-14 of the gap's length, Hermite's within 1.3e-15. Longer gaps (few
+  // targets in the panel) take the 8-point rule.
+  double widest = 0.0;
+  for (std::size_t i = 0; i < padded; ++i) {
+    const double h = knots[i + 1] - knots[i];
+    widest = std::max(widest, std::fabs(h));
+    local[i] = h * (0.5 * (v0[i] + v0[i + 1]) +
+                    h * ((1.0 / 9.0) * (v1[i] - v1[i + 1]) +
+                         h * ((1.0 / 72.0) * (v2[i] + v2[i + 1]) +
+                              h * ((1.0 / 1008.0) * (v3[i] - v3[i + 1]) + h * (1.0 / 30240.0) * (v4[i] + v4[i + 1])))));
+  }
+  if (widest > 0.125 * width)
+    for (std::size_t i = 0; i < count; ++i)
+      if (std::fabs(knots[i + 1] - knots[i]) > 0.125 * width) local[i] = gauss_arc_length(seg, knots[i], knots[i + 1]);
+  for (std::size_t i = 1; i < count; ++i) local[i] += local[i - 1];  // arc length from the panel start
+  // One step from (t0, f0 = s(t0) - L) with v and its derivatives at t0: solves the fourth-order
+  // Taylor model of f by series reversion; `ok` when the step is short and its predicted error
+  // below rounding.
+  const auto step = [&](double t0, double f0, double v, double dv1, double dv2, double dv3, double iv, double& t,
+                        double& res) __attribute__((always_inline)) {
     // f0 + v e + v1 e^2/2 + v2 e^3/6 + v3 e^4/24 = 0 by series reversion in z = -f0/v:
     // e = z + c2 z^2 + c3 z^3 + c4 z^4 + O(z^5).
-    const double a2 = 0.5 * v1 * inv_v, a3 = v2 * inv_v * (1.0 / 6.0), a4 = v3 * inv_v * (1.0 / 24.0);
+    const double a2 = 0.5 * dv1 * iv, a3 = dv2 * iv * (1.0 / 6.0), a4 = dv3 * iv * (1.0 / 24.0);
     const double c2 = -a2, c3 = 2.0 * a2 * a2 - a3, c4 = 5.0 * a2 * (a3 - a2 * a2) - a4;
-    const double z = -f0 * inv_v;
+    const double z = -f0 * iv;
     const double e = z * (1.0 + z * (c2 + z * (c3 + z * c4)));
     // Predicted error: the first neglected term, estimated as the last one times
     // |z| (|c2| + 1/width) (the ratio of consecutive terms). And the step must be short:
@@ -298,16 +295,14 @@ void place_run(const ArcLengthTable<D>& tab, const Setups& setup, std::size_t r,
     // off as converged.
     const double next = std::fabs(c4 * z * z * z * z) * std::fabs(z) * (std::fabs(c2) + inv_width);
     t = t0 + e;
-    res = f0 + e * (v + e * (0.5 * v1 + e * (v2 * (1.0 / 6.0) + e * (v3 * (1.0 / 24.0)))));
-    return in_range(sq) & static_cast<unsigned>(std::fabs(z) <= 1e-3 * width) &
-           static_cast<unsigned>(next * inv_width <= floor) & static_cast<unsigned>(t >= a) &
-           static_cast<unsigned>(t <= b);
+    res = f0 + e * (v + e * (0.5 * dv1 + e * (dv2 * (1.0 / 6.0) + e * (dv3 * (1.0 / 24.0)))));
+    return static_cast<unsigned>(std::fabs(z) <= 1e-3 * width) & static_cast<unsigned>(next * inv_width <= floor) &
+           static_cast<unsigned>(t >= a) & static_cast<unsigned>(t <= b);
   };
-  for (std::size_t i = 0; i < padded; ++i) seed_sq[i] = speed_sq(knots[i + 1]);
-  rsqrt_block(seed_sq.data(), seed_inv_v.data(), padded);
   unsigned all_accepted = 1;
   for (std::size_t i = 0; i < padded; ++i) {  // a step to the root, checked (the padding lanes always pass)
-    accepted[i] = step(knots[i + 1], local[i] - (target[i] - s_a), seed_sq[i], seed_inv_v[i], param[i], residual[i]);
+    const std::size_t n = i + 1;                // the seed's node
+    accepted[i] = step(knots[n], local[i] - (target[i] - s_a), v0[n], v1[n], v2[n], v3[n], inv_v[n], param[i], residual[i]);
     all_accepted &= accepted[i] | static_cast<unsigned>(i >= count);
   }
   if (!all_accepted)
@@ -316,9 +311,15 @@ void place_run(const ArcLengthTable<D>& tab, const Setups& setup, std::size_t r,
       if (accepted[i] || !(t1 > a && t1 < b && std::fabs(t1 - seed) <= 0.125 * width)) continue;
       // A seed too far for one step (a few per cent of them): the arc length at the first
       // step's result by a 4-point rule from the seed, then a step from there.
-      const double sq = speed_sq(t1);
-      accepted[i] = step(t1, local[i] + gauss4_arc_length(seg, seed, t1) - (targets[i] - s_a), sq, 1.0 / std::sqrt(sq),
-                         param[i], residual[i]);
+      double g = 0.0, d12 = 0.0, d22 = 0.0, d13 = 0.0, d23 = 0.0;
+      for (int c = 0; c < D; ++c) {
+        const double d1 = p1[c] + t1 * (p2[c] + t1 * p3[c]), d2 = q1[c] + t1 * q2[c];
+        g += d1 * d1, d12 += d1 * d2, d22 += d2 * d2, d13 += d1 * q2[c], d23 += d2 * q2[c];
+      }
+      if (!in_range(g)) continue;
+      const double iv = 1.0 / std::sqrt(g), w1 = d12 * iv, w2 = (d22 + d13 - w1 * w1) * iv;
+      accepted[i] = step(t1, local[i] + gauss4_arc_length(seg, seed, t1) - (targets[i] - s_a), g * iv, w1, w2,
+                         3.0 * (d23 - w1 * w2) * iv, iv, param[i], residual[i]);
     }
   for (std::size_t i = 0; i < count; ++i) {
     const double t = param[i];
@@ -333,17 +334,19 @@ template <int D>
 void place_block(const ArcLengthTable<D>& tab, const double* targets, std::size_t n, Sample<D>* out, bool* redo) {
   std::fill(redo, redo + n, false);
   if (n == 0) return;
-  static thread_local Setups setup;  // 700 KB: not on the stack, not allocated per block
-  find_panels(tab, targets, n, redo, setup);
-  for (std::size_t r = 0; r < setup.count; ++r) {
-    const std::size_t begin = setup.begin[r], end = setup.end[r];
-    if (!setup.ok[r]) {
-      std::fill(redo + begin, redo + end, true);
-      continue;
-    }
-    for (std::size_t k = begin; k < end; k += max_panel_block) {
-      const std::size_t m = std::min(max_panel_block, end - k);
-      place_run(tab, setup, r, targets + k, m, out + k, redo + k);
+  Setups setup;
+  for (std::size_t k = 0; k < n;) {
+    k = find_panels(tab, targets, k, n, redo, setup);
+    for (std::size_t r = 0; r < setup.count; ++r) {
+      const std::size_t begin = setup.begin[r], end = setup.end[r];
+      if (!setup.ok[r]) {
+        std::fill(redo + begin, redo + end, true);
+        continue;
+      }
+      for (std::size_t j = begin; j < end; j += max_panel_block) {
+        const std::size_t m = std::min(max_panel_block, end - j);
+        place_run(tab, setup, r, targets + j, m, out + j, redo + j);
+      }
     }
   }
 }
