@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string_view>
 #include <thread>
@@ -448,14 +449,20 @@ nlohmann::json run_walk(const SampleSpec& spec, const Plan& plan, const Path& pa
     Scratch& sc = scratch[part];
     double* targets = sc.targets.data();
     bool sorted = true;
-    if (!closed) {
-      // An open path: the fractions were checked before any output (the uniform rule's are in
-      // [0, 1] by construction); one a few ulps past an end is the end.
-      for (std::size_t j = 0; j < n; ++j) {
-        const double q = fraction(first + j);
-        targets[j] = std::clamp(q, 0.0, 1.0) * length;
-      }
-      if (!stream) sorted = std::is_sorted(targets, targets + n);
+    if (!closed && stream) {
+      // Constant speed on an open path: in order and on the path by construction (loops that
+      // vectorize; the last sample is the path's end exactly).
+      // (Indices as 32-bit integers, which every x86-64 converts in vectors: counts are at most 10^9.)
+      const double last = static_cast<double>(count - 1);
+      const auto k0 = static_cast<std::int32_t>(first);
+      for (std::int32_t j = 0; j < static_cast<std::int32_t>(n); ++j) targets[j] = static_cast<double>(k0 + j) / last * length;
+      if (first + n == count) targets[n - 1] = length;
+    } else if (!closed) {
+      // An open path: the fractions were checked before any output; one a few ulps past an end
+      // is the end.
+      const double* q = motion.fraction.data() + first;
+      for (std::size_t j = 0; j < n; ++j) targets[j] = std::clamp(q[j], 0.0, 1.0) * length;
+      sorted = std::is_sorted(targets, targets + n);
     } else {
       for (std::size_t j = 0; j < n; ++j) {
         sc.at[j] = locate_target(fraction(first + j), first + j, count, laps, length, true);
@@ -481,8 +488,9 @@ nlohmann::json run_walk(const SampleSpec& spec, const Plan& plan, const Path& pa
       ExactPlacer<D> placer(table);
       for (std::size_t j = 0; j < n; ++j) out[j] = placer.place(in[j]);
     }
-    double worst = 0.0;
-    for (std::size_t j = 0; j < n; ++j) worst = std::max(worst, std::fabs(out[j].s - out[j].target));
+    double worst = 0.0;  // (the fast method's s is the target unless verified)
+    if (!fast || verify)
+      for (std::size_t j = 0; j < n; ++j) worst = std::max(worst, std::fabs(out[j].s - out[j].target));
     if (columns)
       for (std::size_t j = 0; j < n; ++j) {
         Extras<D> x;
