@@ -63,16 +63,17 @@ class ExactPlacer {
   double dv_ = 0.0;
 };
 
-/// The exact method for targets that do not decrease (every rule's), in batches: per panel of
-/// the arc-length table, each target starts from a quintic Hermite seed of t(s), its arc
-/// length is the previous seed's plus a 4-point rule between the two seeds, and one step that
-/// solves the fourth-order Taylor model of s(t) - L (two for a far seed) finishes it, accepted
-/// when the step is within 1e-3 of the panel width and its predicted error below rounding. No
-/// sample waits for the one before, and each stage is a loop without branches over up to 256
-/// samples (rare cases are flagged and redone after it), so the stages vectorize: about a
-/// third of the serial march's time on the benchmark. Panels with fewer than 4 targets, panels that end where
-/// the speed nearly vanishes, coordinates near the 1e+-150 limits and any sample whose test
-/// fails go to ExactPlacer. The results agree with ExactPlacer's to rounding.
+/// The exact method for targets that do not decrease (every rule's), in batches (the kernels of
+/// kernels.hpp): per panel of the arc-length table, each target starts from a quintic Hermite
+/// seed of t(s); its arc length is the previous seed's plus the two-point Hermite rule on the
+/// speed and its first four derivatives at both seeds (the 8-point rule on gaps longer than 1/8
+/// of the panel), and one step that solves the fourth-order Taylor model of s(t) - L (two for a
+/// far seed) finishes it, accepted when the step is within 1e-3 of the panel width and its
+/// predicted error below rounding. No sample waits for the one before, and each stage is a loop
+/// without branches over whole vectors (rare cases are flagged and redone after it), so the
+/// stages vectorize. The ends, panels that end where the speed nearly vanishes, coordinates near
+/// the 1e+-150 limits and any sample whose test fails go to ExactPlacer. The results agree with
+/// ExactPlacer's to rounding.
 /// @throws Error (invalid_argument) for a target outside [0, path length], a decreasing
 ///         target, or an `out` of another size.
 template <int D>
