@@ -31,15 +31,31 @@ Parsed parse_double(std::string_view field, double& value) {
   return Parsed::number;
 }
 
-/// Splits a content line into trimmed fields, stopping with an error past max fields.
+/// The end of a content line: before a '#' that is not inside quotes.
+std::size_t content_end(std::string_view line) {
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (line[i] == '"') quoted = !quoted;
+    else if (line[i] == '#' && !quoted) return i;
+  }
+  return line.size();
+}
+
+/// Splits a content line into trimmed fields (quoted ones with their quotes), stopping with an
+/// error past max fields.
 bool split_fields(std::string_view line, std::vector<std::string_view>& fields, std::size_t max) {
   fields.clear();
   std::size_t start = 0;
   while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    std::size_t comma = start;
+    bool quoted = false;
+    while (comma < line.size() && (quoted || line[comma] != ',')) {
+      if (line[comma] == '"') quoted = !quoted;
+      ++comma;
+    }
+    fields.push_back(trim(line.substr(start, comma - start)));
     if (fields.size() > max) return false;
-    if (comma == std::string_view::npos) return true;
+    if (comma >= line.size()) return true;
     start = comma + 1;
   }
 }
@@ -56,9 +72,15 @@ bool plain_name(const std::string& name) {
   return true;
 }
 
+/// A field without its quotes ("" inside quotes is one quote).
 std::string unquote(std::string_view s) {
-  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
-  return std::string(trim(s));
+  if (s.size() < 2 || s.front() != '"' || s.back() != '"') return std::string(trim(s));
+  std::string out;
+  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
+    out += s[i];
+    if (s[i] == '"' && s[i + 1] == '"') ++i;
+  }
+  return out;
 }
 
 }  // namespace
@@ -72,6 +94,50 @@ std::size_t CsvTable::column(std::string_view name) const {
 std::string CsvTable::where(std::size_t row) const { return source + ":" + std::to_string(lines[row]); }
 
 CsvTable parse_csv(std::string_view text, const std::string& source, std::size_t max_columns) {
+  CsvOptions options;
+  options.max_columns = max_columns;
+  return parse_csv(text, source, options);
+}
+
+std::vector<std::string> csv_header(std::string_view text, std::size_t* line_no) {
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::vector<std::string_view> fields;
+  std::size_t number = 0;
+  for (std::size_t pos = 0; pos <= text.size();) {
+    ++number;
+    const std::size_t nl = text.find('\n', pos);
+    std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    line = trim(line.substr(0, content_end(line)));
+    if (line.empty()) continue;
+    if (!split_fields(line, fields, 4096)) return {};
+    std::vector<std::string> names;
+    double v;
+    for (auto f : fields) {
+      if (parse_double(f, v) != Parsed::not_a_number) return {};
+      names.push_back(unquote(f));
+    }
+    if (line_no) *line_no = number;
+    return names;
+  }
+  return {};
+}
+
+std::string csv_field(std::string_view text) {
+  const bool plain = !text.empty() && text.find_first_of(",\"#\r\n") == std::string_view::npos && text.front() != ' ' &&
+                     text.back() != ' ';
+  if (plain) return std::string(text);
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+CsvTable parse_csv(std::string_view text, const std::string& source, const CsvOptions& options) {
+  const std::size_t max_columns = options.max_columns;
+  const bool selective = !options.numbers.empty() || !options.text.empty();
+  // Per column: 0 a number, 1 text, 2 skipped (known once the header is read).
+  std::vector<unsigned char> kind;
   CsvTable table;
   table.source = source;
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
@@ -90,7 +156,7 @@ CsvTable parse_csv(std::string_view text, const std::string& source, std::size_t
     pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    line = line.substr(0, content_end(line));
     line = trim(line);
     if (line.empty()) continue;
     if (!split_fields(line, fields, max_columns))
@@ -115,8 +181,21 @@ CsvTable parse_csv(std::string_view text, const std::string& source, std::size_t
         }
         table.columns = fields.size();
         table.header_line = line_no;
+        if (selective) {
+          kind.assign(table.columns, options.numbers.empty() ? 0 : 2);
+          for (const auto* names : {&options.numbers, &options.text})
+            for (const std::string& name : *names) {
+              const std::size_t c = table.column(name);
+              if (c == table.columns)
+                fail_at(source, line_no, "no column " + quote_value(name) + " in the header");
+              kind[c] = names == &options.text ? 1 : 0;
+            }
+          for (std::size_t c = 0; c < table.columns; ++c)
+            if (kind[c] == 1) table.text_columns.push_back(c);
+        }
         continue;
       }
+      if (selective) fail_at(source, line_no, "the first row must be a header naming the columns");
       table.columns = fields.size();
     }
     if (!reserved) {
@@ -128,7 +207,15 @@ CsvTable parse_csv(std::string_view text, const std::string& source, std::size_t
            " like the " + (table.header.empty() ? "first row" : "header"));
     for (std::size_t c = 0; c < fields.size(); ++c) {
       double v = 0.0;
-      const Parsed parsed = parse_double(fields[c], v);
+      if (selective && kind[c] != 0) {  // text or skipped
+        if (kind[c] == 1) table.text.push_back(unquote(fields[c]));
+        table.values.push_back(0.0);
+        continue;
+      }
+      const std::string_view field = fields[c].size() >= 2 && fields[c].front() == '"' && fields[c].back() == '"'
+                                         ? trim(fields[c].substr(1, fields[c].size() - 2))
+                                         : fields[c];
+      const Parsed parsed = parse_double(field, v);
       if (parsed != Parsed::number) {  // the column's name only for the message
         const std::string col = table.header.empty() || !plain_name(table.header[c]) ? "column " + std::to_string(c + 1)
                                                                                     : table.header[c];

@@ -21,8 +21,10 @@ PointData read_input(const job::InputSpec& input) {
   if (input.svg_path.empty() && in.empty()) usage("--in FILE (or --svg-path DATA) is required");
   if (input.svg_path.empty() && !svg_file) {
     if (!input.path_id.empty() || input.subpath) usage("--path-id and --subpath belong to SVG input");
-    return read_points(in);
+    return read_points(in, PointColumns{input.coords});
   }
+  if (!input.coords.empty()) usage("--coords names the columns of a CSV file, not of SVG input");
+  if (!input.svg_path.empty() && !input.path_id.empty()) usage("--path-id chooses a path of an SVG file; --svg-path is one");
   const std::vector<BezierSegment<2>> segs = input.svg_path.empty()
                                                  ? read_svg_file_path(in, input.path_id, input.subpath)
                                                  : parse_svg_path(input.svg_path, input.subpath);

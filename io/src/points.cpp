@@ -27,17 +27,59 @@ bool ends_with(const std::string& s, std::string_view suffix) {
 
 }  // namespace
 
-PointData parse_points_csv(std::string_view text, const std::string& source) {
-  CsvTable table = parse_csv(text, source, 8);
+namespace {
+
+/// The header's name of the Kochanek–Bartels parameter columns it has (read only with --coords).
+std::vector<std::string> tcb_names_in(std::string_view text) {
+  std::vector<std::string> out;
+  const std::size_t end = text.find('\n');
+  const std::string_view first = text.substr(0, end);
+  for (const char* name : {"tension", "continuity", "bias"})
+    if (first.find(name) != std::string_view::npos) out.emplace_back(name);
+  return out;
+}
+
+}  // namespace
+
+PointData parse_points_csv(std::string_view text, const std::string& source, const PointColumns& columns) {
+  const std::vector<std::string>& coords = columns.coords;
+  if (!coords.empty() && coords.size() != 2 && coords.size() != 3)
+    throw Error(ErrorCode::invalid_argument, "--coords names 2 or 3 columns (x,y or x,y,z), got " + std::to_string(coords.size()));
+  CsvTable table;
+  if (coords.empty()) {
+    // Unknown columns first (their values may not be numbers at all).
+    std::size_t header_line = 0;
+    for (const std::string& name : csv_header(text, &header_line))
+      if (std::all_of(name.begin(), name.end(), [](unsigned char c) { return c >= 0x20 && c != 0x7f; }) && name != "x" && name != "y" && name != "z" && name != "tension" && name != "continuity" && name != "bias")
+        fail(source + ":" + std::to_string(header_line), "unknown column " + quote_value(name) +
+                         "; expected x, y and optionally z, tension, continuity, bias (or name the coordinates with "
+                         "--coords, e.g. --coords x,y, and the other columns are ignored)");
+    table = parse_csv(text, source, 8);
+  } else {
+    // Only the named columns (and the Kochanek-Bartels ones, where the header has them) are
+    // read as numbers; the others are ignored on purpose.
+    CsvOptions o;
+    o.max_columns = 4096;
+    o.numbers = coords;
+    for (std::string& name : tcb_names_in(text)) o.numbers.push_back(std::move(name));
+    table = parse_csv(text, source, o);
+    for (std::size_t i = 0; i < coords.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (coords[i] == coords[j]) throw Error(ErrorCode::invalid_argument, "--coords names " + quote_value(coords[i]) + " twice");
+  }
   PointData out;
   out.source = source;
   std::vector<std::size_t> cols;
   if (table.rows() == 0) fail(source, "no data points (the input is empty)");
-  if (!table.header.empty()) {
+  if (!coords.empty()) {
+    for (const std::string& name : coords) cols.push_back(table.column(name));
+  } else if (!table.header.empty()) {
     for (const auto& name : table.header)
       if (name != "x" && name != "y" && name != "z" && name != "tension" && name != "continuity" && name != "bias")
         fail(source + ":" + std::to_string(table.header_line),
-             "unknown column " + quote_value(name) + "; expected x, y and optionally z, tension, continuity, bias");
+             "unknown column " + quote_value(name) +
+                 "; expected x, y and optionally z, tension, continuity, bias (or name the coordinates with --coords, "
+                 "e.g. --coords x,y, and the other columns are ignored)");
     const std::size_t x = table.column("x"), y = table.column("y"), z = table.column("z");
     if (x == table.columns || y == table.columns)
       fail(source + ":" + std::to_string(table.header_line), "the header must name columns x and y (and optionally z)");
@@ -111,12 +153,14 @@ PointData parse_points_json(std::string_view text, const std::string& source) {
   return out;
 }
 
-PointData read_points(const std::string& path) {
+PointData read_points(const std::string& path, const PointColumns& columns) {
   const std::string text = read_text(path);
   const std::string name = display_name(path);
   const auto first = text.find_first_not_of(" \t\r\n");
   const bool json = ends_with(path, ".json") || (first != std::string::npos && text[first] == '{');
-  return json ? parse_points_json(text, name) : parse_points_csv(text, name);
+  if (json && !columns.coords.empty())
+    throw Error(ErrorCode::invalid_argument, "--coords names the columns of a CSV file; " + name + " is JSON");
+  return json ? parse_points_json(text, name) : parse_points_csv(text, name, columns);
 }
 
 }  // namespace splinepace::io

@@ -21,6 +21,9 @@ constexpr OptionInfo kIn{"in", "FILE", group_input,
 constexpr OptionInfo kSvgPath{"svg-path", "DATA", group_input,
                               "SVG path data (M, L, H, V, C, S, Q, T, Z) instead of --in; implies --curve bezier"};
 constexpr OptionInfo kPathId{"path-id", "ID", group_input, "the id of the path to use in an SVG --in file"};
+constexpr OptionInfo kCoords{"coords", "X,Y[,Z]", group_input,
+                             "the CSV columns that hold the coordinates, by header name (e.g. lon,lat); the other "
+                             "columns are then ignored"};
 constexpr OptionInfo kSubpath{"subpath", "N", group_input, "the subpath (1-based) of a path with several"};
 constexpr OptionInfo kCurve{"curve", "NAME", group_curve,
                             "natural (the paper's spline, default), catmull-rom, kochanek-bartels (TCB from the CSV "
@@ -37,8 +40,8 @@ constexpr OptionInfo kStartTangent{"start-tangent", "X,Y[,Z]", group_curve, "cla
 constexpr OptionInfo kEndTangent{"end-tangent", "X,Y[,Z]", group_curve, "clamped end tangent dP/dtau"};
 
 const std::vector<OptionInfo>& fit_table() {
-  static const std::vector<OptionInfo> t{kIn,   kSvgPath, kPathId, kSubpath, kCurve,        kAlpha,
-                                         kParam, kEnd,    kExtra,  kStartTangent, kEndTangent};
+  static const std::vector<OptionInfo> t{kIn,    kSvgPath, kPathId, kSubpath,      kCoords,    kCurve,
+                                         kAlpha, kParam,   kEnd,    kExtra,        kStartTangent, kEndTangent};
   return t;
 }
 
@@ -110,6 +113,18 @@ InputSpec input_of(const Given& g) {
   if (const auto* v = find(g, "svg-path")) in.svg_path = *v;
   if (const auto* v = find(g, "path-id")) in.path_id = *v;
   if (const auto* v = find(g, "subpath")) in.subpath = parse_whole("--subpath", *v, 1, 1000000);
+  if (const auto* v = find(g, "coords")) {
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = v->find(',', start);
+      in.coords.push_back(v->substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (in.coords.back().empty()) usage_error("--coords " + quote(*v) + ": an empty column name");
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if (in.coords.size() != 2 && in.coords.size() != 3)
+      usage_error("--coords " + quote(*v) + ": name 2 or 3 columns (x,y or x,y,z)");
+  }
   return in;
 }
 
@@ -188,6 +203,21 @@ Rule rule_of(const Given& g, const OptionInputs& inputs) {
   return PositionsRule{inputs.numbers(*file)};
 }
 
+/// Options that do not apply to the run are refused, with the reason: one rule for all.
+void refuse_what_does_not_apply(const Given& g, const SampleSpec& spec) {
+  const bool paper = spec.method.method == Method::paper, fast = spec.method.method == Method::fast;
+  for (const char* o : {"length", "carry", "correction", "grad"})
+    if (find(g, o) && !paper) usage_error(std::string("--") + o + " is the paper's method's: it needs --method paper");
+  const auto* curvature = std::get_if<CurvatureRule>(&spec.rule);
+  const bool polyline = curvature && curvature->polyline_axis.value_or(paper);
+  if (find(g, "m1") && !paper && !polyline)
+    usage_error("--m1 sets the paper's polyline length axis: it needs --method paper or --rule curvature --axis polyline");
+  if (find(g, "tolerance") && !fast) usage_error("--tolerance is the fast method's bound: it needs --method fast");
+  if (find(g, "alpha") && spec.fit.curve != Curve::catmull_rom && spec.fit.curve != Curve::kochanek_bartels)
+    usage_error("--alpha is the Catmull-Rom and Kochanek-Bartels knot exponent: it needs --curve catmull-rom or "
+                "kochanek-bartels");
+}
+
 MethodSpec method_of(const Given& g) {
   MethodSpec m;
   m.method = choose(g, "method", names::methods, Method::exact);
@@ -234,7 +264,11 @@ const std::vector<OptionInfo>& sample_options() {
         {"rule", "NAME", group_rule,
          "uniform (constant speed, default), accel, ease, speed, curvature, increments, positions"},
         {"count", "M", group_rule,
-         "samples M, first and last included (2..10^9); a rule file or --duration with --fps give it too"},
+         "samples M, first and last included (2..10^9); or --spacing, a rule file, --duration with --fps"},
+        {"spacing", "D", group_rule,
+         "a sample every D units of arc length from P_1 (constant speed), the last at P_n: the last interval "
+         "shorter, or with --spacing-fit D adjusted to divide the path evenly"},
+        {"spacing-fit", "", group_rule, "with --spacing: adjust D so that the path divides into equal intervals"},
         {"v0", "V", group_rule, "accel: speed at the start (relative units, default 0)"},
         {"v1", "V", group_rule, "accel: speed at the end (relative units, default 1)"},
         {"ease", "NAME", group_rule,
@@ -307,6 +341,11 @@ SampleSpec parse_sample_options(const OptionList& options, const OptionInputs& i
   spec.method = method_of(g);
   spec.rule = rule_of(g, inputs);
   if (const auto* v = find(g, "count")) spec.count = parse_count(*v);
+  spec.spacing = number(g, "spacing");
+  if (const auto* v = find(g, "spacing-fit")) {
+    if (*v != "true" && *v != "false") usage_error("--spacing-fit takes no value");
+    spec.spacing_fit = *v == "true";
+  }
   spec.duration = number(g, "duration");
   spec.fps = number(g, "fps");
   if (const auto* v = find(g, "laps")) spec.laps = parse_whole("--laps", *v, 1, 1000000000);
@@ -315,6 +354,7 @@ SampleSpec parse_sample_options(const OptionList& options, const OptionInputs& i
     if (v->empty()) usage_error("--columns needs at least one column name");
     spec.columns = *v;
   }
+  refuse_what_does_not_apply(g, spec);
   validate(spec);
   return spec;
 }
@@ -322,6 +362,9 @@ SampleSpec parse_sample_options(const OptionList& options, const OptionInputs& i
 MeasureSpec parse_measure_options(const OptionList& options) {
   const Given g = collect(options, measure_options());
   MeasureSpec spec{input_of(g), fit_of(g)};
+  if (find(g, "alpha") && spec.fit.curve != Curve::catmull_rom && spec.fit.curve != Curve::kochanek_bartels)
+    usage_error("--alpha is the Catmull-Rom and Kochanek-Bartels knot exponent: it needs --curve catmull-rom or "
+                "kochanek-bartels");
   if (const auto* v = find(g, "m1")) spec.m1 = parse_whole("--m1", *v, 1, 1000000);
   return spec;
 }

@@ -82,6 +82,8 @@ struct Plan {
   std::size_t count = 0;
   std::optional<double> duration;  // seconds, when there is a time axis
   std::optional<double> fps;
+  /// --spacing: the arc length between samples (0: --count's equal parts); known with the path.
+  double spacing = 0.0;
   std::vector<double> relative;  // positions of the increments and positions rules
   std::optional<Easing> easing;
   std::optional<expr::SpeedExpression> speed;
@@ -128,6 +130,16 @@ Plan make_plan(const SampleSpec& spec) {
   Plan plan;
   plan.file = rule_file(spec.rule);
   if (plan.file) plan.relative = file_positions(*plan.file, std::holds_alternative<IncrementsRule>(spec.rule));
+  if (spec.spacing) {
+    if (!(*spec.spacing > 0.0)) usage_error("--spacing " + short_number(*spec.spacing) + " must be a positive length");
+    if (!std::holds_alternative<UniformRule>(spec.rule))
+      usage_error(std::string("--spacing is the constant-speed rule's spacing: it takes no --rule ") + rule_name(spec.rule));
+    if (spec.count) usage_error("give --count or --spacing, not both");
+    if (spec.duration && spec.fps)
+      usage_error("--spacing with a time axis takes --fps (the speed is spacing x fps) or --duration, not both");
+    return plan;  // the count and the time axis come with the path (resolve_spacing)
+  }
+  if (spec.spacing_fit) usage_error("--spacing-fit adjusts --spacing: give --spacing D");
   plan.count = sample_count(spec);
   if (spec.duration) plan.duration = *spec.duration;
   else if (spec.fps) plan.duration = static_cast<double>(plan.count - 1) / *spec.fps;
@@ -158,7 +170,15 @@ Motion build_motion(const SampleSpec& spec, const Plan& plan, const Fitted<D>& f
       [&](const auto& r) -> Motion {
         using R = std::decay_t<decltype(r)>;
         if constexpr (std::is_same_v<R, UniformRule>) {
-          return uniform_motion(m);
+          if (plan.spacing <= 0.0) return uniform_motion(m);
+          // --spacing: the samples' places as fractions of the path, at constant speed.
+          Motion spaced;
+          const double length = f.table.path_length() * static_cast<double>(spec.laps);
+          for (std::size_t k = 0; k + 1 < m; ++k) spaced.fraction.push_back(static_cast<double>(k) * plan.spacing / length);
+          spaced.fraction.push_back(1.0);
+          spaced.rate.assign(m, 1.0);
+          spaced.rate2.assign(m, 0.0);
+          return spaced;
         } else if constexpr (std::is_same_v<R, AccelRule>) {
           return accel_motion(m, r.v0, r.v1);
         } else if constexpr (std::is_same_v<R, EaseRule>) {
@@ -244,6 +264,38 @@ Placement locate_target(double fraction, std::size_t k, std::size_t count, std::
   return {travelled, within, static_cast<long long>(lap) + 1};
 }
 
+/// --spacing on a path: the sample count and the time axis, from the distance travelled (the
+/// path's length, times the laps).
+Plan with_spacing(const SampleSpec& spec, Plan&& plan, double travelled) {
+  if (!spec.spacing) return std::move(plan);
+  const double d = *spec.spacing, parts = travelled / d;
+  if (!(parts < 999999998.0))
+    usage_error("--spacing " + short_number(d) + " gives more than 10^9 samples on this path (length " +
+                short_number(travelled) + ")");
+  double step = d;
+  if (spec.spacing_fit) {
+    const double n = std::max(1.0, std::round(parts));
+    step = travelled / n;
+    plan.count = static_cast<std::size_t>(n) + 1;  // equal parts: the constant-speed rule itself
+  } else {
+    // A path that divides into whole spacings (to 1e-9 of one) ends on a sample; else the last
+    // interval is shorter.
+    double n = std::floor(parts);
+    if (travelled - (n + 1.0) * d >= -1e-9 * d) n += 1.0;
+    const bool divides = travelled - n * d <= 1e-9 * d;
+    plan.count = static_cast<std::size_t>(n) + (divides ? 1 : 2);
+    plan.spacing = d;
+  }
+  if (spec.fps) {
+    plan.fps = *spec.fps;
+    plan.duration = travelled / (step * *spec.fps);
+  } else if (spec.duration) {
+    plan.duration = *spec.duration;
+    plan.fps = travelled / (step * *spec.duration);
+  }
+  return std::move(plan);
+}
+
 template <int D>
 Vec<D> unit_tangent(const CubicSpline<D>& spline, const Sample<D>& s) {
   const Vec<D> d = spline.derivative(s.segment, s.t, 1);
@@ -264,6 +316,20 @@ std::pair<double, double> differenced(Dist dist, std::size_t k, std::size_t coun
   else if (k + 1 == count) speed = (3.0 * dist(k) - 4.0 * dist(k - 1) + dist(k - 2)) / (2.0 * dt);
   else speed = (dist(k + 1) - dist(k - 1)) / (2.0 * dt);
   return {speed, accel};
+}
+
+/// The same where the samples' times are uneven (--spacing: the last interval is shorter):
+/// `time(k)` is sample k's time. Second order throughout (three-point formulas).
+template <class Dist, class Time>
+std::pair<double, double> differenced_uneven(Dist dist, Time time, std::size_t k, std::size_t count) {
+  if (count == 2) return {(dist(1) - dist(0)) / (time(1) - time(0)), 0.0};
+  const std::size_t c = std::clamp<std::size_t>(k, 1, count - 2);
+  const double h1 = time(c) - time(c - 1), h2 = time(c + 1) - time(c);
+  const double slope1 = (dist(c) - dist(c - 1)) / h1, slope2 = (dist(c + 1) - dist(c)) / h2;
+  const double accel = 2.0 * (slope2 - slope1) / (h1 + h2);
+  // The derivative of the parabola through samples c - 1, c, c + 1, at sample k.
+  const double at = time(k) - time(c);
+  return {(slope1 * h2 + slope2 * h1) / (h1 + h2) + accel * at, accel};
 }
 
 /// The optional values of one sample.
@@ -389,9 +455,13 @@ nlohmann::json run_walk(const SampleSpec& spec, const Plan& plan, const Path& pa
   for (std::size_t k = 0; k < motion.size(); ++k)  // off-path targets fail before any output
     (void)locate_target(motion.fraction[k], k, count, laps, length, spline.closed());
   const double t_rule = ms_since(t0);
+  const double travelled = length * static_cast<double>(laps);
+  const double spacing = plan.spacing;  // --spacing: a sample every `spacing` of the distance travelled
   const auto fraction = [&](std::size_t k) {  // 0-based
-    return stream ? (k + 1 == count ? 1.0 : static_cast<double>(k) / static_cast<double>(count - 1))
-                  : motion.fraction[k];
+    if (!stream) return motion.fraction[k];
+    if (k + 1 == count) return 1.0;
+    return spacing > 0.0 ? static_cast<double>(k) * spacing / travelled
+                         : static_cast<double>(k) / static_cast<double>(count - 1);
   };
   const double lap_count = static_cast<double>(laps);
   const double dt = plan.duration ? *plan.duration / static_cast<double>(count - 1) : 1.0;
@@ -416,7 +486,8 @@ nlohmann::json run_walk(const SampleSpec& spec, const Plan& plan, const Path& pa
       s.target = p.travelled;
     }
     if (!plan.duration) return;
-    x.time = *plan.duration * (static_cast<double>(k - 1) / static_cast<double>(count - 1));
+    x.time = spacing > 0.0 ? *plan.duration * fraction(k - 1)
+                           : *plan.duration * (static_cast<double>(k - 1) / static_cast<double>(count - 1));
     if (stream) {
       x.speed = lap_count * length / *plan.duration;
       x.accel = 0.0;
@@ -451,11 +522,15 @@ nlohmann::json run_walk(const SampleSpec& spec, const Plan& plan, const Path& pa
     bool sorted = true;
     if (!closed && stream) {
       // Constant speed on an open path: in order and on the path by construction (loops that
-      // vectorize; the last sample is the path's end exactly).
-      // (Indices as 32-bit integers, which every x86-64 converts in vectors: counts are at most 10^9.)
+      // vectorize; the last sample is the path's end exactly). Indices as 32-bit integers, which
+      // every x86-64 converts in vectors (counts are at most 10^9).
       const double last = static_cast<double>(count - 1);
       const auto k0 = static_cast<std::int32_t>(first);
-      for (std::int32_t j = 0; j < static_cast<std::int32_t>(n); ++j) targets[j] = static_cast<double>(k0 + j) / last * length;
+      if (spacing > 0.0)
+        for (std::int32_t j = 0; j < static_cast<std::int32_t>(n); ++j) targets[j] = static_cast<double>(k0 + j) * spacing;
+      else
+        for (std::int32_t j = 0; j < static_cast<std::int32_t>(n); ++j)
+          targets[j] = static_cast<double>(k0 + j) / last * length;
       if (first + n == count) targets[n - 1] = length;
     } else if (!closed) {
       // An open path: the fractions were checked before any output; one a few ulps past an end
@@ -597,8 +672,15 @@ nlohmann::json run_paper(const SampleSpec& spec, const Plan& plan, const Path& p
       const Sample<2>& s = res.samples[k];
       Extras<2> x;
       if (plan.duration) {
-        x.time = *plan.duration * (static_cast<double>(k) / static_cast<double>(count - 1));
-        std::tie(x.speed, x.accel) = differenced([&](std::size_t q) { return res.samples[q].s; }, k, count, dt);
+        const auto s_of = [&](std::size_t q) { return res.samples[q].s; };
+        if (plan.spacing > 0.0) {
+          const auto time_of = [&](std::size_t q) { return *plan.duration * u[q]; };
+          x.time = time_of(k);
+          std::tie(x.speed, x.accel) = differenced_uneven(s_of, time_of, k, count);
+        } else {
+          x.time = *plan.duration * (static_cast<double>(k) / static_cast<double>(count - 1));
+          std::tie(x.speed, x.accel) = differenced(s_of, k, count, dt);
+        }
         x.velocity = unit_tangent(spline, s) * x.speed;
       }
       columns->set(offset + i, k + 1, s, x);
@@ -615,7 +697,8 @@ void require_planar(const Path& path) {
                                 "defined for planar curves only; this input is 3D");
 }
 
-nlohmann::json run_planned(const SampleSpec& spec, const Plan& plan, const Path& path, SampleSink& sink) {
+nlohmann::json run_planned(const SampleSpec& spec, Plan&& unspaced, const Path& path, SampleSink& sink) {
+  const Plan plan = with_spacing(spec, std::move(unspaced), path.length() * static_cast<double>(spec.laps));
   if (spec.method.method == Method::paper) {
     require_planar(path);
     return path.visit([&](const auto& f) -> nlohmann::json {
@@ -628,7 +711,13 @@ nlohmann::json run_planned(const SampleSpec& spec, const Plan& plan, const Path&
 
 }  // namespace
 
+std::size_t sample_count(const SampleSpec& spec, const Path& path) {
+  if (!spec.spacing) return sample_count(spec);
+  return with_spacing(spec, make_plan(spec), path.length() * static_cast<double>(spec.laps)).count;
+}
+
 std::size_t sample_count(const SampleSpec& spec) {
+  if (spec.spacing) usage_error("--spacing gives the count with the path: job::sample_count(spec, path)");
   std::optional<std::size_t> count;
   std::string source;
   const auto agree = [&](std::size_t m, const std::string& from) {
@@ -657,15 +746,14 @@ nlohmann::json run_sample(const SampleSpec& spec, const PointData& points, Sampl
   if (spec.method.method == Method::paper && points.dimension == 3)
     usage_error(points.source + ": the paper's method (its implicit form, eq. (2), needs 2D; use --method exact) is "
                                 "defined for planar curves only; this input is 3D");
-  const Plan plan = make_plan(spec);
+  Plan plan = make_plan(spec);
   const Path path(points, spec.fit, spec.threads);
-  return run_planned(spec, plan, path, sink);
+  return run_planned(spec, std::move(plan), path, sink);
 }
 
 nlohmann::json run_sample(const SampleSpec& spec, const Path& path, SampleSink& sink) {
   if (spec.method.method == Method::paper) require_planar(path);
-  const Plan plan = make_plan(spec);
-  return run_planned(spec, plan, path, sink);
+  return run_planned(spec, make_plan(spec), path, sink);
 }
 
 }  // namespace splinepace::job

@@ -60,6 +60,15 @@ std::string option_text(const std::string& name, const py::handle& value) {
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
   if (py::isinstance<py::int_>(value)) return py::str(value).cast<std::string>();
   if (py::isinstance<py::float_>(value)) return number_text(value.cast<double>());
+  if (py::isinstance<py::sequence>(value) && !py::isinstance<py::array>(value)) {
+    bool names = true;  // a list of column names (coords=["lon", "lat"])
+    for (const py::handle item : value.cast<py::sequence>()) names = names && py::isinstance<py::str>(item);
+    if (names && py::len(value) > 0) {
+      std::string out;
+      for (const py::handle item : value.cast<py::sequence>()) out += (out.empty() ? "" : ",") + item.cast<std::string>();
+      return out;
+    }
+  }
   if (py::isinstance<py::array>(value) || py::isinstance<py::sequence>(value)) {
     std::string out;
     for (const py::handle item : value.cast<py::sequence>()) {

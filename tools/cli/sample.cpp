@@ -75,16 +75,14 @@ void add_output_options(CLI::App& cmd, OutputArgs& a) {
 int run_sample(const job::OptionList& options, const OutputArgs& a) {
   const auto t_start = Clock::now();
   const job::SampleSpec spec = job::parse_sample_options(options, io::file_readers());
+  if (a.summary_only && (a.out != "-" || !a.format.empty()))
+    usage_error("--summary-only prints the summary on stdout: it takes no --out or --format");
   const io::OutputFormat format = output_format(a.out, a.format);
   const PointData data = io::read_input(spec.input);
   job::validate(spec);
   const bool plots = !a.svg.empty() || !a.animate.empty();
   if (plots) {
     if (data.dimension != 2) usage_error("--svg and --animate plot planar curves only; this input is 3D");
-    const std::size_t count = job::sample_count(spec);
-    if (count > max_plot_samples)
-      usage_error("--svg and --animate plot at most " + std::to_string(max_plot_samples) + " samples; this run has " +
-                  std::to_string(count));
     for (const std::string& f : {a.svg, a.animate})
       if (!f.empty() && (f == a.out || io::same_file(f, a.out))) usage_error(f + " is also the --out file");
   }
@@ -94,6 +92,12 @@ int run_sample(const job::OptionList& options, const OutputArgs& a) {
   const double t_read = ms_since(t_start);
 
   const job::Path path(data, spec.fit, spec.threads);
+  if (plots) {
+    const std::size_t count = job::sample_count(spec, path);
+    if (count > max_plot_samples)
+      usage_error("--svg and --animate plot at most " + std::to_string(max_plot_samples) + " samples; this run has " +
+                  std::to_string(count));
+  }
   std::optional<io::OutputFile> out;
   std::optional<io::SampleFileSink> file;
   job::DiscardingSink discard;

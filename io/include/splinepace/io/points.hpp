@@ -15,9 +15,18 @@ namespace splinepace::io {
 /// The data points with their source lines (input_data.hpp).
 using PointData = splinepace::PointData;
 
+/// Which columns of a CSV file hold the points.
+struct PointColumns {
+  /// The coordinates' header names (2 or 3, e.g. {"lon", "lat"}); the other columns (but
+  /// tension, continuity, bias) are then ignored. Empty: x, y[, z] and no other columns.
+  std::vector<std::string> coords;
+};
+
 /// CSV: with a header, columns named x, y and optionally z (in any order), and optionally
-/// tension, continuity, bias; without one, 2 or 3 columns. @throws splinepace::Error (parse_error) "FILE:LINE: ...".
-PointData parse_points_csv(std::string_view text, const std::string& source);
+/// tension, continuity, bias; without one, 2 or 3 columns; or the columns `columns` names.
+/// @throws splinepace::Error (parse_error) "FILE:LINE: ..."; (invalid_argument) for a bad list of
+///         columns.
+PointData parse_points_csv(std::string_view text, const std::string& source, const PointColumns& columns = {});
 
 /// JSON: an object with "points", an array of [x, y] or [x, y, z] number arrays.
 /// @throws splinepace::Error (parse_error) "FILE:LINE: ..." naming the element.
@@ -25,6 +34,6 @@ PointData parse_points_json(std::string_view text, const std::string& source);
 
 /// Reads a file ("-" for stdin), as JSON when it ends in .json or its first non-blank
 /// character is '{', else as CSV. An input with no points is an error.
-PointData read_points(const std::string& path);
+PointData read_points(const std::string& path, const PointColumns& columns = {});
 
 }  // namespace splinepace::io

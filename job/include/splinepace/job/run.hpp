@@ -25,8 +25,11 @@ inline constexpr std::size_t placement_block = 4096;
 inline constexpr std::size_t chunk_samples = 16 * placement_block;
 
 /// The samples' count: --count, a rule file's and --duration x --fps, which must agree.
-/// @throws Error (invalid_argument) when they disagree or none gives it.
+/// @throws Error (invalid_argument) when they disagree or none gives it, or for --spacing, whose
+///         count comes with the path (the overload below).
 std::size_t sample_count(const SampleSpec& spec);
+/// The same on a path: --spacing's count from its length.
+std::size_t sample_count(const SampleSpec& spec, const Path& path);
 
 /// Fits the points as spec.fit says, then runs the spec on that path. The summary holds the
 /// fit (Path::summary), the rule, the method and its report, count, length, threads, laps,

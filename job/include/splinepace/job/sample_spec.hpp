@@ -26,6 +26,7 @@ struct InputSpec {
   std::string svg_path;  ///< SVG path data instead of a file
   std::string path_id;   ///< the path of an SVG file
   std::optional<std::size_t> subpath;
+  std::vector<std::string> coords;  ///< a CSV file's coordinate columns by name (empty: x, y[, z])
 };
 
 enum class Curve { natural, catmull_rom, kochanek_bartels, bezier };
@@ -101,6 +102,11 @@ struct SampleSpec {
   Rule rule;
   MethodSpec method;
   std::optional<std::size_t> count;     ///< samples M, first and last included
+  /// Constant speed by distance instead of count: a sample every `spacing` units of arc length
+  /// from P_1, the last at P_n (the last interval shorter), or with `spacing_fit` the spacing
+  /// adjusted so that the path divides into equal intervals. Needs the uniform rule.
+  std::optional<double> spacing;
+  bool spacing_fit = false;
   std::optional<double> duration, fps;  ///< the time axis (seconds, frames per second)
   std::size_t laps = 1;                 ///< closed paths: the rule runs over laps times the loop
   unsigned threads = 0;                 ///< workers (0: one per core); the samples do not depend on it
