@@ -276,6 +276,9 @@ CubicSpline<D> fit_cubic_spline(std::span<const Vec<D>> input, const FitOptions<
   // The arc length and curvature work with products of derivatives (|P'|^2, P'.P''), which
   // leave the double range when coordinates leave about 1e-150..1e150 (fuzzing found several
   // ways): refuse such data rather than compute with overflow or subnormal noise.
+  if (scale == 0.0)  // every point is the origin: that they coincide is the news, not the scale
+    throw Error(ErrorCode::coincident_points,
+                point_name(0) + " and " + point_name(1) + " coincide (every coordinate is 0); consecutive points must differ", 1);
   if (scale < min_coordinate_scale || scale > max_coordinate_scale)
     throw Error(ErrorCode::degenerate_geometry,
                 std::string("the largest coordinate is ") + (scale < 1.0 ? "below 1e-150" : "above 1e150") +
@@ -408,6 +411,8 @@ CubicSpline<D> piecewise_cubic(std::vector<Segment<D>> segments, std::vector<Vec
     if (!all_finite(q)) throw Error(ErrorCode::non_finite_input, "a point of the path is not finite");
     scale = std::max(scale, max_abs(q));
   }
+  if (scale == 0.0)
+    throw Error(ErrorCode::coincident_points, "every point of the path is the origin: they coincide", 0);
   if (scale < min_coordinate_scale || scale > max_coordinate_scale)
     throw Error(ErrorCode::degenerate_geometry,
                 "the largest coordinate is outside 1e-150..1e150 in magnitude; rescale the data");

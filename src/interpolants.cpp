@@ -131,8 +131,9 @@ CubicSpline<D> bezier_path(std::span<const BezierSegment<D>> segments) {
 template <int D>
 std::vector<BezierSegment<D>> bezier_segments(std::span<const Vec<D>> c) {
   if (c.size() < 4 || (c.size() - 1) % 3 != 0)
-    throw Error(ErrorCode::invalid_argument, "a Bézier control polygon has 3k + 1 points (P0, C, C, P1, C, C, P2, ...), got " +
-                                                 std::to_string(c.size()));
+    throw Error(ErrorCode::too_few_points,  // bad input (exit 1), not bad usage
+                "a Bézier control polygon has 3k + 1 points (P0, C, C, P1, C, C, P2, ...), got " + std::to_string(c.size()),
+                c.size() - 1);
   std::vector<BezierSegment<D>> out;
   for (std::size_t i = 0; i + 3 < c.size(); i += 3) out.push_back({{c[i], c[i + 1], c[i + 2], c[i + 3]}});
   return out;

@@ -104,8 +104,47 @@ Motion speed_motion(const ArcLengthTable<D>& table, std::size_t count, const Spe
     return v;
   };
   // Scan in path order first, so that an error names the first place where v goes bad.
-  for (std::size_t i = 0; i < spline.path_segment_count(); ++i)
-    for (int j = 0; j <= 16; ++j) checked({i, spline.segments()[i].h * j / 16.0});
+  const std::size_t n = spline.path_segment_count();
+  constexpr int scan = 16;
+  std::vector<double> scanned(n * (scan + 1));
+  double largest = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int j = 0; j <= scan; ++j) {
+      const double v = checked({i, spline.segments()[i].h * j / scan});
+      scanned[i * (scan + 1) + static_cast<std::size_t>(j)] = v;
+      largest = std::max(largest, v);
+    }
+  // A zero between the scan's points: from each local minimum of the scan, golden-section search
+  // to the bottom (80 steps: the bracket shrinks below the parameter's rounding); a speed within
+  // 1e-10 of its largest there is 0 in practice (the time to pass a zero of v, the integral of
+  // 1/v, is unbounded where v vanishes linearly or faster).
+  for (std::size_t i = 0; i < n; ++i) {
+    const double h = spline.segments()[i].h;
+    const double* v = scanned.data() + i * (scan + 1);
+    for (int j = 0; j <= scan; ++j) {
+      if ((j > 0 && v[j] > v[j - 1]) || (j < scan && v[j] > v[j + 1])) continue;
+      double lo = h * std::max(j - 1, 0) / scan, hi = h * std::min(j + 1, scan) / scan;
+      constexpr double g = 0.6180339887498949;
+      double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+      double f1 = checked({i, x1}), f2 = checked({i, x2}), best = std::min({v[j], f1, f2});
+      double at = f1 < f2 ? x1 : x2;
+      for (int it = 0; it < 80 && hi - lo > 0.0; ++it) {
+        if (f1 < f2) {
+          hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = checked({i, x1});
+        } else {
+          lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = checked({i, x2});
+        }
+        if (std::min(f1, f2) < best) best = std::min(f1, f2), at = f1 < f2 ? x1 : x2;
+      }
+      if (best <= 1e-10 * largest) {
+        const double s = table.length_at(SegmentParam{i, at});
+        throw Error(ErrorCode::bad_rule_input,
+                    "the speed falls to " + number(best) + " near arc length " + number(s) + " (fraction " +
+                        number(s / table.path_length()) + "), 1e-10 of its largest (" + number(largest) +
+                        ") or less: where it reaches 0 the time to pass is unbounded; it must stay above 0");
+      }
+    }
+  }
   const auto segments = spline.segments();
   const PathIntegral<D> time(table, [&](std::size_t i, double t) {
     return norm(segments[i].first_derivative(t)) / checked({i, t});

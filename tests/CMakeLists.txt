@@ -29,8 +29,8 @@ target_compile_definitions(splinepace_tests PRIVATE SPLINEPACE_EXAMPLES_DIR="${P
 gtest_discover_tests(splinepace_tests DISCOVERY_TIMEOUT 60)
 
 if(SPLINEPACE_BUILD_CLI)
-  add_executable(splinepace_cli_tests cli_test.cpp hostile_test.cpp)
-  target_link_libraries(splinepace_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gmock
+  add_executable(splinepace_cli_tests cli_test.cpp hostile_test.cpp first_hour_test.cpp)
+  target_link_libraries(splinepace_cli_tests PRIVATE splinepace_io nlohmann_json::nlohmann_json GTest::gtest GTest::gmock
                                                      GTest::gtest_main splinepace_warnings)
   find_program(SPLINEPACE_XMLLINT xmllint)
   find_program(SPLINEPACE_RSVG rsvg-convert)

@@ -360,7 +360,7 @@ TEST_F(Cli, BadRuleFilesNameTheLine) {
                         "--count 4 gives 4 samples but");
   expect_one_line_error(run({"sample", "--in", f8, "--count", "4", "--curv-measure", "dt"}), 2,
                         "--curv-measure needs --rule curvature");
-  expect_one_line_error(run({"sample", "--in", f8, "--rule", "curvature"}), 2, "--count is required");
+  expect_one_line_error(run({"sample", "--in", f8, "--rule", "curvature"}), 2, "how many samples?");
   EXPECT_EQ(run({"sample", "--in", f8, "--rule", "positions", "--positions", ok, "--count", "3"}).status, 0);
 }
 
@@ -491,7 +491,7 @@ TEST_F(Cli, TimeAxisColumnsAndCounts) {
   EXPECT_NEAR(s[10]["speed"].get<double>(), (s[11]["s"].get<double>() - s[9]["s"].get<double>()) / (2.0 / 40), 1e-9);
   expect_one_line_error(run({"sample", "--in", figure8(), "--count", "5", "--duration", "1", "--fps", "10"}), 2,
                         "--count 5 gives 5 samples but --duration x --fps");
-  expect_one_line_error(run({"sample", "--in", figure8(), "--fps", "10"}), 2, "--count is required");
+  expect_one_line_error(run({"sample", "--in", figure8(), "--fps", "10"}), 2, "how many samples?");
   expect_one_line_error(run({"sample", "--in", figure8(), "--count", "5", "--duration", "-1"}), 2,
                         "--duration must be a positive");
 }
@@ -704,7 +704,7 @@ TEST_F(Cli, OtherCurvesAndSvgPaths) {
     }
   expect_one_line_error(run({"sample", "--in", tcb, "--curve", "catmull-rom", "--end", "clamped", "--count", "5"}), 2,
                         "takes --end natural (open) or periodic (closed) only");
-  expect_one_line_error(run({"sample", "--in", figure8(), "--curve", "bezier", "--count", "5"}), 2, "3k + 1 points");
+  expect_one_line_error(run({"sample", "--in", figure8(), "--curve", "bezier", "--count", "5"}), 1, "3k + 1 points");
   ASSERT_EQ(run({"figures", "--out", path("figs")}).status, 0);
   EXPECT_TRUE(std::filesystem::exists(path("figs/curves.svg")));
   EXPECT_TRUE(std::filesystem::exists(path("figs/bezier.svg")));

@@ -72,8 +72,10 @@ PathPoint<D> path_point(const ArcLengthTable<D>& table, SegmentParam at);
 
 /// Samples equally spaced in time for speed v: the integral of ds / v is shared equally.
 /// @throws Error (bad_rule_input) naming the first arc length where v is zero, negative or
-///         not finite (the path is scanned at 16 points per segment and at every quadrature
-///         node); (invalid_argument) for a count out of range.
+///         not finite (the path is scanned at 17 points per segment and at every quadrature
+///         node), or where it falls to 1e-10 of its largest or below between the scan's points
+///         (found from each local minimum of the scan by a golden-section search: a zero of v
+///         makes the time to pass it unbounded); (invalid_argument) for a count out of range.
 template <int D>
 Motion speed_motion(const ArcLengthTable<D>& table, std::size_t count, const SpeedFunction<D>& speed);
 

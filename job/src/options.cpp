@@ -288,9 +288,6 @@ const std::vector<OptionInfo>& sample_options() {
          "curvature: integrate against length (default) or dt (the parameter, the paper's step (a))"},
         {"floor", "F", group_rule, "curvature: density m/mean(m) + F, so straight runs are not crossed in one jump"},
         {"axis", "NAME", group_rule, "curvature: polyline (the paper's length axis) or exact (default: per method)"},
-        {"duration", "D", group_time, "duration D in seconds (adds time, speed, accel, vx, vy[, vz])"},
-        {"fps", "F", group_time, "frames per second F (M = round(D F) + 1 with --duration)"},
-        {"laps", "N", group_time, "closed paths: run the rule over N times the loop (adds a lap column)"},
         {"method", "NAME", group_method,
          "exact (to rounding, default), paper (the paper's sample method 2, 2D) or fast (a polynomial inverse with "
          "a certified bound, --tolerance)"},
@@ -299,14 +296,17 @@ const std::vector<OptionInfo>& sample_options() {
         {"verify", "", group_method,
          "fast: measure every sample's s exactly (slower); without it s is the target, within the certified bound"},
         {"threads", "N", group_method, "worker threads (default 0: one per core); the samples do not depend on it"},
+        {"duration", "D", group_time, "duration D in seconds (adds time, speed, accel, vx, vy[, vz])"},
+        {"fps", "F", group_time, "frames per second F (M = round(D F) + 1 with --duration)"},
+        {"laps", "N", group_time, "closed paths: run the rule over N times the loop (adds a lap column)"},
+        {"columns", "LIST", group_output,
+         "the output's columns, comma-separated (default: all the run has): k, segment, t, tau, x, y, z, s, L, lap, "
+         "time, speed, accel, vx, vy, vz"},
         {"m1", "N", group_paper, "sample method 1 points per segment, the polyline length axis (default 9)"},
         {"length", "NAME", group_paper, "length axis: poly (default) or exact"},
         {"carry", "NAME", group_paper, "distance carried past a data point: euclid (default), linear"},
         {"correction", "NAME", group_paper, "end correction: param (default), index, none"},
         {"grad", "NAME", group_paper, "slope from: implicit (default), implicit-local, parametric"},
-        {"columns", "LIST", group_output,
-         "the output's columns, comma-separated (default: all the run has): k, segment, t, tau, x, y, z, s, L, lap, "
-         "time, speed, accel, vx, vy, vz"},
     };
     o.insert(o.end(), more.begin(), more.end());
     return o;

@@ -736,7 +736,7 @@ std::size_t sample_count(const SampleSpec& spec) {
       usage_error("--duration x --fps gives too many samples (at most 10^9)");
     agree(static_cast<std::size_t>(frames) + 1, "--duration x --fps (M = round(D F) + 1)");
   }
-  if (!count) usage_error("--count is required (or --duration and --fps, or a rule file)");
+  if (!count) usage_error("how many samples? give --count M, --spacing D, or --duration and --fps (or a rule file)");
   return *count;
 }
 

@@ -73,7 +73,8 @@ int Commands::run() {
     const std::string table = write_figures(dir, figures_args_.fps);
     if (demo_->parsed()) {
       std::cout << "splinepace demo: the paper's figure-eight (19 points + the additional 20th), --extra last\n"
-                << "figures written to " << dir << ": fig1 fig3 fig4 fig5 fig6 errors (.svg + .csv), anim.svg\n\n"
+                << "figures written to " << dir
+                << ": fig1 fig3 fig4 fig5 fig6 errors curves bezier (.svg + .csv), anim.svg\n\n"
                 << table;
     }
     return 0;

@@ -8,6 +8,7 @@
 #include "splinepace/error.hpp"
 #include "splinepace/io/points.hpp"
 #include "splinepace/io/svg_path.hpp"
+#include "splinepace/io/csv.hpp"
 #include "splinepace/io/input.hpp"
 #include "splinepace/io/text.hpp"
 #include "splinepace/job/run.hpp"
@@ -137,7 +138,7 @@ std::string samples_csv(const Comparison& c) {
 std::string long_csv(const std::vector<io::Series>& series, const char* xname, const char* yname) {
   std::string out = std::string("series,") + xname + "," + yname + "\n";
   for (const io::Series& s : series)
-    for (std::size_t i = 0; i < s.x.size(); ++i) out += s.label + "," + num(s.x[i]) + "," + num(s.y[i]) + "\n";
+    for (std::size_t i = 0; i < s.x.size(); ++i) out += io::csv_field(s.label) + "," + num(s.x[i]) + "," + num(s.y[i]) + "\n";
   return out;
 }
 

@@ -120,8 +120,13 @@ std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<
   io::Panel main = curve_plot(spline, title, 600, 400);
   const std::vector<double> v = relative_speed(samples);
   const double vmax = *std::max_element(v.begin(), v.end()), vmin = *std::min_element(v.begin(), v.end());
-  io::Series dots = sample_series(samples, "samples (colour: speed)", io::Marker::dot, "#1f77b4", "sample");
-  for (double x : v) dots.point_colors.push_back(io::ramp_color(vmax > vmin ? (x - vmin) / (vmax - vmin) : 0.5));
+  // A spread below 1e-9 of the mean is rounding, not a change of speed: one colour, a flat panel
+  // with its own limits (the axis would otherwise stretch the noise over the panel and label
+  // every tick 1).
+  const bool constant = !(vmax - vmin > 1e-9 * std::max(std::fabs(vmax), std::fabs(vmin)));
+  io::Series dots = sample_series(samples, constant ? "samples (constant speed)" : "samples (colour: speed)",
+                                  io::Marker::dot, "#1f77b4", "sample");
+  for (double x : v) dots.point_colors.push_back(io::ramp_color(constant ? 0.5 : (x - vmin) / (vmax - vmin)));
   dots.size = 3.0;
   main.axes.series.push_back(dots);
   io::Panel speed;
@@ -131,7 +136,7 @@ std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<
   speed.width = 600;
   speed.height = 160;
   speed.axes.xlabel = "arc length s from P1";
-  speed.axes.ylabel = "speed / mean";
+  speed.axes.ylabel = constant ? "speed / mean (constant)" : "speed / mean";
   io::Series sv;
   sv.line = true;
   sv.marker = io::Marker::dot;
@@ -143,6 +148,8 @@ std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<
   }
   speed.axes.series.push_back(sv);
   speed.axes.legend = false;
+  if (constant && !samples.empty())
+    speed.axes.limits = std::array<double, 4>{samples.front().s, samples.back().s, 0.5, 1.5};
   return io::render_svg(figure_of({main, speed}, 590));
 }
 
