@@ -42,6 +42,17 @@ if(SPLINEPACE_BUILD_CLI)
     SPLINEPACE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   add_dependencies(splinepace_cli_tests splinepace_cli)
   gtest_discover_tests(splinepace_cli_tests DISCOVERY_TIMEOUT 60)
+
+  # The README: sample --help's groups are its sections, in order; its Quick start runs as
+  # printed (with the Python module, where it is built).
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  set(readme_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_check.py)
+  add_test(NAME ReadmeFollowsTheHelp COMMAND ${readme_check} help-order ${PROJECT_SOURCE_DIR}/README.md
+                                             $<TARGET_FILE:splinepace_cli>)
+  if(SPLINEPACE_BUILD_PYTHON)
+    add_test(NAME ReadmeQuickStart COMMAND ${readme_check} quick-start ${PROJECT_SOURCE_DIR}/README.md
+                                           $<TARGET_FILE:splinepace_cli> ${Python3_EXECUTABLE} ${PROJECT_BINARY_DIR}/python)
+  endif()
 endif()
 
 # The fuzz targets' bodies, replayed on their corpora and on every input a fuzzing run found.

@@ -26,14 +26,15 @@ struct OptionInfo {
   const char* help;
 };
 
-/// The groups, in the order the help lists them.
+/// The groups, in the order the help lists them; the README's reference has a section of
+/// each name in the same order (CTest ReadmeFollowsTheHelp checks it).
 inline constexpr const char* group_input = "Input";
-inline constexpr const char* group_curve = "Curve";
-inline constexpr const char* group_rule = "Rule";
+inline constexpr const char* group_curve = "Curves";
+inline constexpr const char* group_rule = "Rules";
+inline constexpr const char* group_method = "Methods";
 inline constexpr const char* group_time = "Time";
-inline constexpr const char* group_method = "Method";
-inline constexpr const char* group_paper = "The paper's method";
 inline constexpr const char* group_output = "Output";
+inline constexpr const char* group_paper = "The paper's method";
 
 /// The options of `splinepace sample` that the job layer takes (the command adds its own
 /// output options: --out, --format, --summary-only, --svg, --animate).
