@@ -45,6 +45,7 @@ def files(tmp_path_factory):
     f["feat"] = write("feat.csv", "s,size\n0,1\n0.5,3\n1,1.5\n")
     f["coincide"] = write("coincide.csv", "x,y\n0,0\n1,1\n1,1\n2,0\n")
     f["badpos"] = write("badpos.txt", "0\n0.5\n0.4\n1\n")
+    f["table"] = write("table.csv", "id,lon,lat,name\na,0,0,start\nb,1,2,\"b, the second\"\nc,3,1,c\nd,4,3,end\n")
     return f
 
 
@@ -57,8 +58,8 @@ def python_call(args):
     curve, kw, i = None, {}, 0
     while i < len(args):
         name = args[i][2:]
-        if name == "local":
-            kw["local"] = True
+        if name in ("local", "spacing-fit", "verify"):  # flags
+            kw[name.replace("-", "_")] = True
             i += 1
             continue
         value = args[i + 1]
@@ -142,6 +143,11 @@ SAMPLE_CASES = [
     ["--in", "@pts", "--end", "not-a-knot", "--param", "uniform", "--count", "33", "--columns", "x,y,s"],
     ["--in", "@walk", "--count", "140001", "--threads", "2"],
     ["--in", "@walk", "--count", "70001", "--method", "fast", "--threads", "1", "--columns", "k,tau,s,L"],
+    ["--in", "@fig8", "--extra", "last", "--spacing", "7.5", "--columns", "x,y,s"],
+    ["--in", "@fig8", "--extra", "last", "--spacing", "7.5", "--spacing-fit", "--method", "fast", "--verify"],
+    ["--in", "@pts", "--spacing", "0.25", "--fps", "30"],
+    ["--in", "@closed", "--end", "periodic", "--spacing", "0.3", "--laps", "2", "--method", "fast"],
+    ["--in", "@table", "--coords", "lon,lat", "--count", "20", "--columns", "time,x,y", "--duration", "1.5"],
 ]
 
 ERROR_CASES = [
@@ -157,6 +163,13 @@ ERROR_CASES = [
     ["--in", "@pts", "--count", "5", "--laps", "2"],
     ["--in", "@fig8", "--count", "5", "--v0", "1"],
     ["--in", "@fig8", "--count", "5", "--rule", "speed", "--speed-expr", "1/(1+kap"],
+    ["--in", "@fig8"],
+    ["--in", "@fig8", "--spacing", "0"],
+    ["--in", "@fig8", "--spacing", "5", "--count", "5"],
+    ["--in", "@fig8", "--spacing", "5", "--rule", "ease", "--ease", "ease"],
+    ["--in", "@table", "--count", "5"],
+    ["--in", "@fig8", "--extra", "last", "--rule", "speed", "--speed-expr", "abs(s-0.5)", "--count", "11", "--fps", "10"],
+    ["--in", "@fig8", "--count", "5", "--carry", "linear"],
 ]
 
 
