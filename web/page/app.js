@@ -77,9 +77,15 @@
     return args;
   }
 
-  /** Count and time axis: one sample per frame, so M samples last (M - 1) / fps seconds. */
+  /** Count and time axis: one sample per frame, so M samples last (M - 1) / fps seconds. A
+   *  spacing (the uniform rule's) replaces the count: the command finds M and the duration. */
   function timeArgs() {
     const count = value('count'), fps = Number(value('fps'));
+    if (value('rule') === 'uniform' && value('spacing') !== '') {
+      const args = ['--spacing', value('spacing')];
+      if (Number.isFinite(fps) && fps > 0) args.push('--fps', String(fps));
+      return args;
+    }
     const args = ['--count', count];
     if (Number.isFinite(fps) && fps > 0 && Number(count) >= 2) args.push('--duration', String((Number(count) - 1) / fps), '--fps', String(fps));
     return args;
@@ -469,7 +475,9 @@
   }
   function samplesCsv() {
     writeFile('/work/points.csv', pointsCsv());
-    command(['sample', ...splineArgs(), ...ruleArgs(), ...timeArgs(), ...methodArgs(value('method')), '--out', '/work/samples.csv']);
+    const columns = value('csv-columns') === '' ? [] : ['--columns', value('csv-columns')];
+    command(['sample', ...splineArgs(), ...ruleArgs(), ...timeArgs(), ...methodArgs(value('method')), ...columns,
+             '--out', '/work/samples.csv']);
     return readFile('/work/samples.csv');
   }
   function drawingSvg() {

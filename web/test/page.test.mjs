@@ -237,6 +237,26 @@ test('the page computes what the native command computes', { skip: !nativeCli &&
   }
 });
 
+test('a spacing replaces the count, and the CSV keeps the columns asked for', { skip: !nativeCli && 'SPLINEPACE_CLI not set' }, async () => {
+  const n = await updates();
+  await page.fill('#svg-path', 'M 0 0 C 30 60, 70 60, 100 0');
+  await page.click('#use-path');
+  await settled(n);
+  await choose('rule', 'uniform');
+  await fill('spacing', '7');
+  await page.fill('#csv-columns', 'time,x,y');  // read by the download only: no recomputation
+  const csv = await page.evaluate(() => window.splinepacePage.samplesCsv());
+  const native = execFileSync(nativeCli, ['sample', '--svg-path', 'M 0 0 C 30 60, 70 60, 100 0', '--extra', 'reflect',
+                                          '--spacing', '7', '--fps', '24', '--columns', 'time,x,y', '--threads', '1'],
+                              { encoding: 'utf8' });
+  const lines = csv.trim().split('\n');
+  assert.equal(lines[0], 'time,x,y');
+  assert.equal(lines.length, native.trim().split('\n').length);
+  assert.equal(await page.locator('#sample-layer circle').count(), lines.length - 1);
+  await fill('spacing', '');
+  await page.fill('#csv-columns', '');
+});
+
 test('screenshot', async () => {
   await page.click('#reset');
   await page.waitForFunction(() => window.splinepacePage.state.points.length === 20);
