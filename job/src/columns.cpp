@@ -8,9 +8,11 @@
 namespace splinepace::job {
 namespace {
 
-constexpr std::array<std::string_view, column_count> kNames{"k",   "segment", "t",    "tau",   "x",     "y",
-                                                            "z",   "s",       "L",    "lap",   "time",  "speed",
-                                                            "accel", "vx",    "vy",   "vz"};
+constexpr std::array<std::string_view, column_count> kNames{"k",   "segment", "t",  "tau", "x",  "y",
+                                                            "z",   "s",       "L",  "lap", "time", "speed",
+                                                            "accel", "vx",    "vy", "vz",  "path"};
+// The names --columns takes (path is not one: many paths always have it).
+constexpr std::size_t kNameable = column_count - 1;
 
 }  // namespace
 
@@ -19,7 +21,8 @@ std::string_view column_name(Column c) { return kNames[static_cast<std::size_t>(
 std::vector<Column> ColumnSet::all() const {
   std::vector<Column> out;
   out.reserve(column_count);
-  for (std::size_t i = 0; i < column_count; ++i) {
+  if (paths) out.push_back(Column::path);
+  for (std::size_t i = 0; i < kNameable; ++i) {
     const Column c = static_cast<Column>(i);
     const bool third = c == Column::z || c == Column::vz;
     const bool timed = c == Column::time || c == Column::speed || c == Column::accel || c == Column::vx ||
@@ -37,12 +40,13 @@ bool ColumnSet::has(Column c) const {
 
 std::vector<Column> parse_columns(std::string_view list, const ColumnSet& available) {
   std::vector<Column> out;
+  if (available.paths) out.push_back(Column::path);
   std::size_t start = 0;
   while (start <= list.size()) {
     const std::size_t comma = std::min(list.find(',', start), list.size());
     const std::string_view name = list.substr(start, comma - start);
-    const auto it = std::find(kNames.begin(), kNames.end(), name);
-    if (it == kNames.end())
+    const auto it = std::find(kNames.begin(), kNames.begin() + kNameable, name);
+    if (it == kNames.begin() + kNameable)
       usage_error("--columns: unknown column '" + std::string(name) +
                   "'; the columns are k, segment, t, tau, x, y, z, s, L, lap, time, speed, accel, vx, vy, vz");
     const Column c = static_cast<Column>(it - kNames.begin());
