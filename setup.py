@@ -42,7 +42,7 @@ class CMakeBuild(build_ext):
 
 setup(
     version=project_version(),
-    packages=["splinepace"],
+    packages=["splinepace"],  # with splinepace.dask (needs python3-dask, python3-distributed)
     package_dir={"splinepace": "python/splinepace"},
     package_data={"splinepace": ["__init__.pyi", "py.typed"]},
     ext_modules=[Extension("splinepace._core", sources=[])],

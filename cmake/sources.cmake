@@ -10,7 +10,7 @@ set(SPLINEPACE_EXPR_SOURCES expr/src/expression.cpp expr/src/speed_expression.cp
 # The job layer: one sampling run from its description, for every front end.
 set(SPLINEPACE_JOB_SOURCES
   job/src/columns.cpp job/src/options.cpp job/src/path.cpp job/src/plan.cpp job/src/reports.cpp job/src/run.cpp
-  job/src/sampler.cpp
+  job/src/many.cpp job/src/sampler.cpp
   job/src/worker_pool.cpp)
 set(SPLINEPACE_IO_SOURCES
   io/src/csv.cpp io/src/features.cpp io/src/input.cpp io/src/numbers.cpp io/src/points.cpp io/src/samples.cpp

@@ -6,14 +6,14 @@ pybind11_add_module(splinepace_python MODULE src/module.cpp)
 set_target_properties(splinepace_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/splinepace")
 target_link_libraries(splinepace_python PRIVATE splinepace splinepace_job splinepace_io)
-foreach(f __init__.py __init__.pyi py.typed)
+foreach(f __init__.py __init__.pyi py.typed dask.py)
   configure_file(splinepace/${f} "${CMAKE_CURRENT_BINARY_DIR}/splinepace/${f}" COPYONLY)
 endforeach()
 
 set(SPLINEPACE_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
     "Where cmake --install puts the Python package (relative to the prefix)")
 install(TARGETS splinepace_python LIBRARY DESTINATION "${SPLINEPACE_PYTHON_INSTALL_DIR}/splinepace")
-install(FILES splinepace/__init__.py splinepace/__init__.pyi splinepace/py.typed
+install(FILES splinepace/__init__.py splinepace/__init__.pyi splinepace/py.typed splinepace/dask.py
         DESTINATION "${SPLINEPACE_PYTHON_INSTALL_DIR}/splinepace")
 
 if(SPLINEPACE_BUILD_TESTS)

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(splinepace_tests
   job_test.cpp
+  many_test.cpp
   kernels_test.cpp
   worker_pool_test.cpp
   arc_length_test.cpp
@@ -29,7 +30,7 @@ target_compile_definitions(splinepace_tests PRIVATE SPLINEPACE_EXAMPLES_DIR="${P
 gtest_discover_tests(splinepace_tests DISCOVERY_TIMEOUT 60)
 
 if(SPLINEPACE_BUILD_CLI)
-  add_executable(splinepace_cli_tests cli_test.cpp hostile_test.cpp first_hour_test.cpp)
+  add_executable(splinepace_cli_tests cli_test.cpp hostile_test.cpp first_hour_test.cpp many_cli_test.cpp)
   target_link_libraries(splinepace_cli_tests PRIVATE splinepace_io nlohmann_json::nlohmann_json GTest::gtest GTest::gmock
                                                      GTest::gtest_main splinepace_warnings)
   find_program(SPLINEPACE_XMLLINT xmllint)

@@ -13,53 +13,13 @@
 #include "splinepace/job/options.hpp"
 #include "splinepace/job/reports.hpp"
 #include "splinepace/job/run.hpp"
+#include "job_support.hpp"
 
 using namespace splinepace;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-namespace {
-
-/// Every column of every sample, as given to the sink.
-class Recorder final : public job::SampleSink {
- public:
-  void start(const job::SampleLayout& layout) override {
-    columns.assign(layout.columns.begin(), layout.columns.end());
-    count = layout.count;
-  }
-  void consume(const job::SampleChunk& c) override {
-    EXPECT_EQ(c.first, next) << "chunks in order, none missing";
-    next += c.size;
-    for (std::size_t i = 0; i < job::column_count; ++i)
-      if (c.data[i]) values[static_cast<job::Column>(i)].insert(values[static_cast<job::Column>(i)].end(), c.data[i], c.data[i] + c.size);
-  }
-  std::vector<job::Column> columns;
-  std::size_t count = 0, next = 0;
-  std::map<job::Column, std::vector<double>> values;
-};
-
-PointData walk(std::size_t n, int dimension, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> step(-1.0, 1.0);
-  PointData d;
-  d.source = "walk";
-  d.dimension = dimension;
-  std::vector<double> p(static_cast<std::size_t>(dimension), 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < dimension; ++c) p[static_cast<std::size_t>(c)] += (c == 0 ? 1.5 : 0.0) + step(rng);
-    d.coords.insert(d.coords.end(), p.begin(), p.end());
-    d.lines.push_back(i + 2);
-  }
-  return d;
-}
-
-job::SampleSpec spec_of(const job::OptionList& options) { return job::parse_sample_options(options, io::file_readers()); }
-
-bool bitwise_equal(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-
-}  // namespace
+using namespace splinepace::test;
 
 TEST(JobOptions, UnknownOptionsAndBadValuesGetTheCommandsMessages) {
   const auto parse = [](job::OptionList o) { return [o] { (void)spec_of(o); }; };

@@ -1,6 +1,6 @@
 // Input data as a reader produced it, with the source line of every value, so that a library
 // error (which names the index of the offending item) can name the file and line: data
-// points, a column of numbers (the increments and positions rules' files) and features along
+// points (of one path or of many), a column of numbers (the increments and positions rules' files) and features along
 // the path (the speed rule's --features file). The readers are in splinepace::io; the job
 // layer (splinepace::job) takes these values from any front end.
 #pragma once
@@ -36,6 +36,14 @@ struct PointData {
   /// "FILE:LINE" (or "FILE" when the line is unknown) of point i; i past the end names the
   /// last point (a point derived from the data, such as a closing or reflected one).
   std::string where(std::size_t i) const;
+};
+
+/// Many independent paths (a long-format CSV grouped by an id column, or NDJSON), each with its
+/// id as the input spells it.
+struct PathSet {
+  std::vector<PointData> paths;
+  std::vector<std::string> ids;  ///< one per path
+  std::string id_name = "id";    ///< what the input calls the id (the CSV column, the JSON key)
 };
 
 /// A column of numbers, one per line (the increments and positions rules).

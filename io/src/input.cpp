@@ -1,5 +1,7 @@
 #include "splinepace/io/input.hpp"
 
+#include <string>
+
 #include "splinepace/error.hpp"
 #include "splinepace/io/features.hpp"
 #include "splinepace/io/numbers.hpp"
@@ -40,6 +42,27 @@ PointData read_input(const job::InputSpec& input) {
   add(segs.front().p[0]);
   for (const auto& s : segs) add(s.p[1]), add(s.p[2]), add(s.p[3]);
   return data;
+}
+
+PathSet read_many(const job::InputSpec& input) {
+  const std::string& in = input.in;
+  if (in.empty()) usage(input.svg_path.empty() ? "--in FILE is required" : "--group-by groups the rows of a CSV file; --svg-path is one path");
+  if (!input.path_id.empty() || input.subpath) usage("--path-id and --subpath belong to SVG input, not to many paths");
+  const auto ends = [&](const char* suffix) {
+    const std::size_t n = std::char_traits<char>::length(suffix);
+    return in.size() > n && in.compare(in.size() - n, n, suffix) == 0;
+  };
+  if (ends(".svg")) usage("--group-by groups the rows of a CSV file; " + in + " is SVG");
+  if (ends(".json")) usage("--group-by groups the rows of a CSV file; for many paths in JSON give NDJSON (one {\"id\": ..., \"points\": [...]} per line, in a .ndjson file)");
+  const std::string text = read_text(in);
+  const std::string name = display_name(in);
+  const auto first = text.find_first_not_of(" \t\r\n");
+  const bool ndjson = ends(".ndjson") || ends(".jsonl") || (first != std::string::npos && text[first] == '{');
+  if (ndjson) {
+    if (!input.coords.empty()) usage("--coords names the columns of a CSV file; " + name + " is NDJSON");
+    return parse_paths_ndjson(text, name, input.group_by.empty() ? "id" : input.group_by);
+  }
+  return parse_paths_csv(text, name, input.group_by, PointColumns{input.coords});
 }
 
 job::OptionInputs file_readers() {

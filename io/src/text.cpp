@@ -91,6 +91,16 @@ void OutputFile::write(std::string_view data) {
     fail(display_name(path_), std::string("write error: ") + std::strerror(errno));
 }
 
+bool OutputFile::seekable() const { return file_ != stdout; }
+
+void OutputFile::write_at(std::size_t offset, std::string_view data) {
+  if (!seekable()) fail("<stdout>", "cannot go back to rewrite the start of the output on stdout");
+  const bool ok = std::fflush(file_) == 0 && std::fseek(file_, static_cast<long>(offset), SEEK_SET) == 0 &&
+                  std::fwrite(data.data(), 1, data.size(), file_) == data.size() && std::fflush(file_) == 0 &&
+                  std::fseek(file_, 0, SEEK_END) == 0;
+  if (!ok) fail(display_name(path_), std::string("write error: ") + std::strerror(errno));
+}
+
 void OutputFile::commit() {
   if (file_ == stdout) {
     if (std::fflush(stdout) != 0) fail("<stdout>", "write error");

@@ -30,10 +30,10 @@ inline std::vector<Column> output_columns(const SampleSpec& spec, const ColumnSe
 /// `fill(part, first, n, columns, chunk_offset)` makes samples [first, first + n) (0-based, one
 /// placement block or less, at a fixed place) and returns their largest |s - L|; blocks run on
 /// the pool's workers at once (`part` is the worker), then the sink prepares each worker's rows
-/// there. Returns the largest |s - L|.
-template <class Fill>
+/// there; `after_chunk(samples_done)` follows each chunk. Returns the largest |s - L|.
+template <class Fill, class After>
 double emit_chunks(std::size_t count, const ColumnSet& set, WorkerPool& pool, SampleSink& sink, ChunkColumns& columns,
-                   std::size_t row0, Fill fill) {
+                   std::size_t row0, Fill fill, After after_chunk) {
   const bool keep = sink.wants_samples();
   const unsigned parts = pool.size();
   if (keep) columns.reserve(set, std::min(count, chunk_samples));
@@ -55,6 +55,7 @@ double emit_chunks(std::size_t count, const ColumnSet& set, WorkerPool& pool, Sa
       }
     });
     if (keep) sink.consume(chunk);
+    after_chunk(first + n);
   }
   return *std::max_element(worst.begin(), worst.end());
 }
@@ -65,7 +66,8 @@ double emit_path(std::size_t count, const ColumnSet& set, const std::vector<Colu
                  SampleSink& sink, Fill fill) {
   sink.start({selection, count, pool.size()});
   ChunkColumns columns;
-  return emit_chunks(count, set, pool, sink, columns, 0, fill);
+  return emit_chunks(count, set, pool, sink, columns, 0, fill,
+                     [&](std::size_t done) { sink.progress(done, count, "samples"); });
 }
 
 }  // namespace splinepace::job

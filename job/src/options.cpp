@@ -17,7 +17,8 @@ namespace {
 
 constexpr OptionInfo kIn{"in", "FILE", group_input,
                          "points as CSV (x,y[,z][,tension,continuity,bias]) or JSON {\"points\": [...]}, or an SVG "
-                         "file (its path, --path-id); - for stdin"};
+                         "file (its path, --path-id); - for stdin; many paths: a CSV with --group-by, or NDJSON "
+                         "(.ndjson: {\"id\": ..., \"points\": [...]} per line)"};
 constexpr OptionInfo kSvgPath{"svg-path", "DATA", group_input,
                               "SVG path data (M, L, H, V, C, S, Q, T, Z) instead of --in; implies --curve bezier"};
 constexpr OptionInfo kPathId{"path-id", "ID", group_input, "the id of the path to use in an SVG --in file"};
@@ -204,7 +205,7 @@ Rule rule_of(const Given& g, const OptionInputs& inputs) {
 }
 
 /// Options that do not apply to the run are refused, with the reason: one rule for all.
-void refuse_what_does_not_apply(const Given& g, const SampleSpec& spec) {
+void refuse_what_does_not_apply(const Given& g, const SampleSpec& spec, bool many) {
   const bool paper = spec.method.method == Method::paper, fast = spec.method.method == Method::fast;
   for (const char* o : {"length", "carry", "correction", "grad"})
     if (find(g, o) && !paper) usage_error(std::string("--") + o + " is the paper's method's: it needs --method paper");
@@ -213,6 +214,10 @@ void refuse_what_does_not_apply(const Given& g, const SampleSpec& spec) {
   if (find(g, "m1") && !paper && !polyline)
     usage_error("--m1 sets the paper's polyline length axis: it needs --method paper or --rule curvature --axis polyline");
   if (find(g, "tolerance") && !fast) usage_error("--tolerance is the fast method's bound: it needs --method fast");
+  if (find(g, "on-error") && !many && !many_paths(spec.input))
+    usage_error("--on-error is for many paths: it needs --group-by ID or an NDJSON --in file");
+  if (!spec.input.group_by.empty() && !spec.input.svg_path.empty())
+    usage_error("--group-by groups the rows of a CSV file; --svg-path is one path");
   if (find(g, "alpha") && spec.fit.curve != Curve::catmull_rom && spec.fit.curve != Curve::kochanek_bartels)
     usage_error("--alpha is the Catmull-Rom and Kochanek-Bartels knot exponent: it needs --curve catmull-rom or "
                 "kochanek-bartels");
@@ -261,6 +266,9 @@ const std::vector<OptionInfo>& sample_options() {
   static const std::vector<OptionInfo> t = [] {
     std::vector<OptionInfo> o = fit_table();
     const std::vector<OptionInfo> more{
+        {"group-by", "ID", group_input,
+         "many paths: the CSV column (long format: ID,x,y[,z], a path's rows together) or NDJSON key that holds each "
+         "path's id; the output gains it as its first column"},
         {"rule", "NAME", group_rule,
          "uniform (constant speed, default), accel, ease, speed, curvature, increments, positions"},
         {"count", "M", group_rule,
@@ -302,6 +310,9 @@ const std::vector<OptionInfo>& sample_options() {
         {"columns", "LIST", group_output,
          "the output's columns, comma-separated (default: all the run has): k, segment, t, tau, x, y, z, s, L, lap, "
          "time, speed, accel, vx, vy, vz"},
+        {"on-error", "NAME", group_output,
+         "many paths: stop (default: the error names the path) or skip (such paths are left out and listed in the "
+         "summary)"},
         {"m1", "N", group_paper, "sample method 1 points per segment, the polyline length axis (default 9)"},
         {"length", "NAME", group_paper, "length axis: poly (default) or exact"},
         {"carry", "NAME", group_paper, "distance carried past a data point: euclid (default), linear"},
@@ -354,7 +365,12 @@ SampleSpec parse_sample_options(const OptionList& options, const OptionInputs& i
     if (v->empty()) usage_error("--columns needs at least one column name");
     spec.columns = *v;
   }
-  refuse_what_does_not_apply(g, spec);
+  if (const auto* v = find(g, "group-by")) {
+    if (v->empty()) usage_error("--group-by needs the name of the id column");
+    spec.input.group_by = *v;
+  }
+  spec.on_error = choose(g, "on-error", names::on_errors, OnError::stop);
+  refuse_what_does_not_apply(g, spec, inputs.many_paths);
   validate(spec);
   return spec;
 }

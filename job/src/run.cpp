@@ -145,6 +145,10 @@ std::size_t sample_count(const SampleSpec& spec) {
 
 void validate(const SampleSpec& spec) { (void)make_plan(spec); }
 
+std::vector<Column> sample_columns(const SampleSpec& spec, int dimension, bool many) {
+  return output_columns(spec, {dimension, spec.laps > 1, spec.duration.has_value() || spec.fps.has_value(), many});
+}
+
 nlohmann::json run_sample(const SampleSpec& spec, const PointData& points, SampleSink& sink) {
   if (spec.method.method == Method::paper && points.dimension == 3)
     usage_error(points.source + ": the paper's method (its implicit form, eq. (2), needs 2D; use --method exact) is "

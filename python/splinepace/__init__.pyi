@@ -64,6 +64,7 @@ def sample(
     path_id: Optional[str] = None,
     subpath: Optional[int] = None,
     coords: Optional[Union[str, Sequence[str]]] = None,
+    group_by: Optional[str] = None,
     curve: Optional[str] = None,
     alpha: Optional[Number] = None,
     param: Optional[str] = None,
@@ -106,8 +107,19 @@ def sample(
     grad: Optional[str] = None,
     # output
     columns: Optional[str] = None,
+    on_error: Optional[str] = None,
     **more: Any,
 ) -> dict[str, Any]: ...
+
+def sample_many(
+    paths: Union[Sequence[npt.ArrayLike], Any],
+    by: Optional[str] = None,
+    coords: Optional[Union[str, Sequence[str]]] = None,
+    as_frame: bool = False,
+    errors: str = "raise",
+    **options: Any,
+) -> Any: ...
+def frame_columns(columns: Sequence[str], coords: Optional[Union[str, Sequence[str]]] = None) -> list[str]: ...
 
 def measure(points: Union[npt.ArrayLike, str, None] = None, /, *, m1: Optional[Union[int, str]] = None, **fit_options: Any) -> dict[str, Any]: ...
 def implicit(points: Union[npt.ArrayLike, str, None] = None, /, *, local: bool = False, **fit_options: Any) -> dict[str, Any]: ...

@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "splinepace/io/csv.hpp"
 #include "splinepace/io/features.hpp"
 #include "splinepace/io/input.hpp"
+#include "splinepace/job/many.hpp"
 #include "splinepace/job/options.hpp"
 #include "splinepace/job/reports.hpp"
 #include "splinepace/job/run.hpp"
@@ -233,9 +235,101 @@ class ArraySink final : public job::SampleSink {
   std::vector<long long*> ints_;
 };
 
+/// Keeps every column in arrays that grow (many paths: the total is known at the end), handed
+/// to NumPy without a copy. Large arrays, in huge pages: fresh 4 KiB pages cost more than the
+/// samples written into them.
+class GrowingSink final : public job::SampleSink {
+ public:
+  /// Room for `rows` rows from the start (the total when it can be told: growing copies).
+  explicit GrowingSink(std::size_t rows = 0) : reserve_(rows) {}
+  void start(const job::SampleLayout& layout) override {
+    columns_.assign(layout.columns.begin(), layout.columns.end());
+    doubles_.clear();
+    ints_.clear();
+    for (const job::Column c : columns_) {
+      doubles_.push_back(job::integer_column(c) ? nullptr : std::make_unique<LargeVector<double>>());
+      ints_.push_back(job::integer_column(c) ? std::make_unique<LargeVector<long long>>() : nullptr);
+      if (doubles_.back()) doubles_.back()->reserve(reserve_);
+      if (ints_.back()) ints_.back()->reserve(reserve_);
+    }
+  }
+  void consume(const job::SampleChunk& chunk) override {
+    for (std::size_t i = 0; i < columns_.size(); ++i) {
+      const double* v = chunk[columns_[i]];
+      if (doubles_[i]) doubles_[i]->insert(doubles_[i]->end(), v, v + chunk.size);
+      else
+        for (std::size_t j = 0; j < chunk.size; ++j) ints_[i]->push_back(static_cast<long long>(v[j]));
+    }
+  }
+  py::dict result(const nlohmann::json& summary) {
+    py::dict out;
+    for (std::size_t i = 0; i < columns_.size(); ++i)
+      out[py::str(std::string(job::column_name(columns_[i])))] =
+          doubles_[i] ? owned(std::move(doubles_[i])) : owned(std::move(ints_[i]));
+    out["summary"] = py::module_::import("json").attr("loads")(summary.dump());
+    return out;
+  }
+
+ private:
+  template <class T>
+  static py::array owned(std::unique_ptr<LargeVector<T>> v) {
+    LargeVector<T>* raw = v.release();
+    py::capsule free(raw, [](void* p) { delete static_cast<LargeVector<T>*>(p); });
+    return py::array_t<T>({static_cast<py::ssize_t>(raw->size())}, {static_cast<py::ssize_t>(sizeof(T))}, raw->data(),
+                          free);
+  }
+  std::size_t reserve_;
+  std::vector<job::Column> columns_;
+  std::vector<std::unique_ptr<LargeVector<double>>> doubles_;
+  std::vector<std::unique_ptr<LargeVector<long long>>> ints_;
+};
+
 void warn(const nlohmann::json& summary) {
   for (const std::string& w : job::warnings(summary))
     PyErr_WarnEx(PyExc_RuntimeWarning, ("splinepace: " + w).c_str(), 2);
+}
+
+/// The ids of the paths of each row, as NumPy values: whole numbers when every id is one (as in
+/// the command's .npy output), else text.
+py::object ids_of(const PathSet& set, const py::array_t<long long>& index) {
+  bool whole = true;
+  std::vector<long long> numbers;
+  for (const std::string& id : set.ids) {
+    long long v = 0;
+    const auto r = std::from_chars(id.data(), id.data() + id.size(), v);
+    whole = whole && r.ec == std::errc() && r.ptr == id.data() + id.size() && std::to_string(v) == id;
+    numbers.push_back(v);
+  }
+  const py::ssize_t n = index.size();
+  const long long* at = index.data();
+  if (whole) {
+    py::array_t<long long> out(n);
+    for (py::ssize_t i = 0; i < n; ++i) out.mutable_data()[i] = numbers[static_cast<std::size_t>(at[i])];
+    return std::move(out);
+  }
+  py::list names;
+  for (const std::string& id : set.ids) names.append(py::str(id));
+  return py::module_::import("numpy").attr("asarray")(names)[py::object(index)];
+}
+
+/// sample() on a file of many paths (group_by=, an .ndjson file): the command's run over many
+/// paths, the id column first under the input's name for it.
+py::dict sample_file_of_paths(const job::SampleSpec& spec, const py::object& curve) {
+  if (!curve.is_none() && !py::isinstance<py::str>(curve))
+    fail("group_by groups the rows of a file; for arrays of paths use sample_many()");
+  const PathSet set = io::read_many(spec.input);
+  GrowingSink sink;
+  nlohmann::json summary;
+  {
+    py::gil_scoped_release release;
+    summary = job::run_many(spec, set, sink);
+  }
+  warn(summary);
+  py::dict got = sink.result(summary), out;
+  out[py::str(set.id_name)] = ids_of(set, got["path"].cast<py::array_t<long long>>());
+  for (const auto& [key, value] : got)
+    if (py::str(key).cast<std::string>() != "path") out[key] = value;
+  return out;
 }
 
 py::dict sample(const py::object& curve, const py::kwargs& kw) {
@@ -248,6 +342,7 @@ py::dict sample(const py::object& curve, const py::kwargs& kw) {
              "option to splinepace.fit()");
   add_input(o.list, curve);
   const job::SampleSpec spec = job::parse_sample_options(o.list, o.inputs);
+  if (job::many_paths(spec.input)) return sample_file_of_paths(spec, curve);
   ArraySink sink;
   nlohmann::json summary;
   if (fitted) {
@@ -258,6 +353,43 @@ py::dict sample(const py::object& curve, const py::kwargs& kw) {
     const PointData data = read_points(curve, spec.input);
     py::gil_scoped_release release;
     summary = job::run_sample(spec, data, sink);
+  }
+  warn(summary);
+  return sink.result(summary);
+}
+
+/// Options for many paths: the command's, without the input ones (the paths are given).
+Options many_options(const py::kwargs& kw) {
+  Options o = options_of(kw);
+  for (const auto& [name, value] : o.list)
+    if (name == "in" || name == "svg-path" || name == "path-id" || name == "subpath" || name == "group-by" ||
+        name == "coords")
+      fail("--" + name + " names an input; sample_many takes the paths themselves");
+  o.inputs.many_paths = true;
+  return o;
+}
+
+py::dict sample_many(const py::sequence& paths, const std::optional<std::vector<std::string>>& ids,
+                     const py::kwargs& kw) {
+  Options o = many_options(kw);
+  const job::SampleSpec spec = job::parse_sample_options(o.list, o.inputs);
+  PathSet set;
+  set.id_name = "path";
+  const std::size_t n = py::len(paths);
+  if (ids && ids->size() != n) fail("sample_many: one id per path");
+  set.paths.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    PointData d = points_of(paths[i]);
+    d.source = "sample_many";
+    set.paths.push_back(std::move(d));
+    set.ids.push_back(ids ? (*ids)[i] : std::to_string(i));
+  }
+  // Every path has --count samples (a skipped path fewer): the arrays never grow.
+  GrowingSink sink(spec.count && !spec.spacing ? std::min(*spec.count * n, std::size_t{1} << 31) : 0);
+  nlohmann::json summary;
+  {
+    py::gil_scoped_release release;
+    summary = job::run_many(spec, set, sink);
   }
   warn(summary);
   return sink.result(summary);
@@ -399,6 +531,17 @@ PYBIND11_MODULE(_core, m) {
          "arrays with a key 's'. Returns a dict of NumPy arrays keyed by the CSV's column names and 'summary',\n"
          "the command's summary. Raises splinepace.Error with the command's message.\n" +
          options_help(job::sample_options())).c_str());
+
+  m.def("sample_many", &sample_many, py::arg("paths"), py::arg("ids") = std::nullopt, py::pos_only(),
+        "Many paths (a sequence of (n_i, 2) or (n_i, 3) arrays) as one run: splinepace.sample_many() calls it.");
+  m.def("sample_columns", [](int dimension, bool many, const py::kwargs& kw) {
+        Options o = many_options(kw);
+        std::vector<std::pair<std::string, bool>> out;
+        for (const job::Column c : job::sample_columns(job::parse_sample_options(o.list, o.inputs), dimension, many))
+          out.emplace_back(std::string(job::column_name(c)), job::integer_column(c));
+        return out;
+      }, py::arg("dimension"), py::arg("many"), py::pos_only(),
+      "The columns (name, whole number?) a run with these options gives, in order.");
 
   m.def("measure", [](const py::object& curve, const py::kwargs& kw) {
         return report_of(curve, kw, job::parse_measure_options, job::measure_report);

@@ -13,8 +13,10 @@ void usage_error(const std::string& what) { throw Error(ErrorCode::invalid_argum
 
 io::OutputFormat output_format(const std::string& out, const std::string& format) {
   if (format.empty()) return io::format_for_path(out);
-  if (format != "csv" && format != "json") usage_error("--format " + io::quote_value(format) + " is not one of csv, json");
-  return format == "json" ? io::OutputFormat::json : io::OutputFormat::csv;
+  if (format == "csv") return io::OutputFormat::csv;
+  if (format == "json") return io::OutputFormat::json;
+  if (format == "npy") return io::OutputFormat::npy;
+  usage_error("--format " + io::quote_value(format) + " is not one of csv, json, npy");
 }
 
 void refuse_overwriting_input(const std::string& in, const std::string& out) {

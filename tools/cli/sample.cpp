@@ -1,12 +1,17 @@
 // options -> spec -> run -> writer: what a run does is the job layer's (splinepace::job).
 #include "sample.hpp"
 
+#include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <optional>
+
+#include <unistd.h>
 
 #include "plots.hpp"
 #include "splinepace/io/input.hpp"
 #include "splinepace/io/text.hpp"
+#include "splinepace/job/many.hpp"
 #include "splinepace/job/run.hpp"
 
 namespace splinepace::cli {
@@ -35,6 +40,69 @@ class PlotSink final : public job::SampleSink {
   job::SampleCollector<2> kept_;
 };
 
+/// Passes the samples on and, on a terminal, shows how far a long run is: one line on stderr,
+/// rewritten at most four times a second from the first second on, erased at the end. Never in
+/// a pipe, a file or CI (stderr is then not a terminal).
+class ProgressSink final : public job::SampleSink {
+ public:
+  explicit ProgressSink(job::SampleSink& next) : next_(next), shown_(isatty(STDERR_FILENO) == 1) {}
+  ~ProgressSink() override { clear(); }
+  void start(const job::SampleLayout& layout) override { next_.start(layout); }
+  bool wants_samples() const override { return next_.wants_samples(); }
+  void prepare(const job::SampleChunk& c, unsigned part) override { next_.prepare(c, part); }
+  void consume(const job::SampleChunk& c) override { next_.consume(c); }
+  void progress(std::size_t done, std::size_t total, const char* unit) override {
+    next_.progress(done, total, unit);
+    if (!shown_ || done >= total) return;
+    const auto now = Clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(250)) return;
+    last_ = now;
+    std::fprintf(stderr, "\rsplinepace: %zu of %zu %s (%.0f %%)", done, total, unit,
+                 100.0 * static_cast<double>(done) / static_cast<double>(total));
+    std::fflush(stderr);
+    written_ = true;
+  }
+  void clear() {
+    if (written_) std::fprintf(stderr, "\r\033[K");
+    written_ = false;
+  }
+
+ private:
+  job::SampleSink& next_;
+  const bool shown_;
+  bool written_ = false;
+  const Clock::time_point start_ = Clock::now();
+  Clock::time_point last_ = start_;
+};
+
+/// Many paths (--group-by, NDJSON): the job layer's run_many; no plots.
+int run_many_paths(const job::SampleSpec& spec, const OutputArgs& a, io::OutputFormat format,
+                   Clock::time_point t_start) {
+  if (!a.svg.empty() || !a.animate.empty()) usage_error("--svg and --animate plot one path; this input has many");
+  if (!a.summary_only) refuse_overwriting_input(spec.input.in, a.out);
+  const PathSet paths = io::read_many(spec.input);
+  const double t_read = ms_since(t_start);
+  std::optional<io::OutputFile> out;
+  std::optional<io::SampleFileSink> file;
+  job::DiscardingSink discard;
+  if (!a.summary_only) {
+    out.emplace(a.out);
+    file.emplace(*out, format, &paths);
+  }
+  ProgressSink sink(file ? static_cast<job::SampleSink&>(*file) : discard);
+  nlohmann::json summary = job::run_many(spec, paths, sink);
+  sink.clear();
+  summary["timings_ms"]["read"] = t_read;
+  for (const std::string& w : job::warnings(summary)) std::cerr << "splinepace: warning: " << w << "\n";
+  if (file) {
+    file->finish(summary);
+    out->commit();
+  } else {
+    std::cout << summary.dump(2) << "\n";
+  }
+  return 0;
+}
+
 void write_plots(const OutputArgs& a, const job::SampleSpec& spec, const job::Path& path,
                  const std::vector<Sample<2>>& samples, const nlohmann::json& summary) {
   path.visit([&](const auto& f) {
@@ -60,8 +128,8 @@ void write_plots(const OutputArgs& a, const job::SampleSpec& spec, const job::Pa
 
 void add_output_options(CLI::App& cmd, OutputArgs& a) {
   const char* group = job::group_output;
-  cmd.add_option("--out", a.out, "output FILE.csv, FILE.json or - for stdout (default)")->group(group);
-  cmd.add_option("--format", a.format, "csv or json (default: from the --out extension, else csv)")->group(group);
+  cmd.add_option("--out", a.out, "output FILE.csv, FILE.json, FILE.npy (NumPy) or - for stdout (default)")->group(group);
+  cmd.add_option("--format", a.format, "csv, json or npy (default: from the --out extension, else csv)")->group(group);
   cmd.add_flag("--summary-only", a.summary_only, "do all the work, print only the JSON summary")->group(group);
   cmd.add_option("--svg", a.svg,
                  "also plot the run (2D): the curve, data points, samples coloured by speed, a speed panel")
@@ -78,6 +146,7 @@ int run_sample(const job::OptionList& options, const OutputArgs& a) {
   if (a.summary_only && (a.out != "-" || !a.format.empty()))
     usage_error("--summary-only prints the summary on stdout: it takes no --out or --format");
   const io::OutputFormat format = output_format(a.out, a.format);
+  if (job::many_paths(spec.input)) return run_many_paths(spec, a, format, t_start);
   const PointData data = io::read_input(spec.input);
   job::validate(spec);
   const bool plots = !a.svg.empty() || !a.animate.empty();
@@ -105,9 +174,10 @@ int run_sample(const job::OptionList& options, const OutputArgs& a) {
     out.emplace(a.out);
     file.emplace(*out, format);
   }
-  job::SampleSink& sink = file ? static_cast<job::SampleSink&>(*file) : discard;
+  ProgressSink sink(file ? static_cast<job::SampleSink&>(*file) : discard);
   PlotSink plot(sink);
   nlohmann::json summary = job::run_sample(spec, path, plots ? static_cast<job::SampleSink&>(plot) : sink);
+  sink.clear();
   summary["timings_ms"]["read"] = t_read;
   for (const std::string& w : job::warnings(summary)) std::cerr << "splinepace: warning: " << w << "\n";
   if (file) {

@@ -18,6 +18,12 @@ namespace splinepace::io {
 ///         without SVG input; what the readers throw.
 PointData read_input(const job::InputSpec& input);
 
+/// The paths of many-path input (job::many_paths): a CSV grouped by input.group_by, or an
+/// .ndjson / .jsonl file (its id key input.group_by, default "id"); stdin with --group-by is
+/// NDJSON when it starts with '{'.
+/// @throws Error (invalid_argument) for SVG input or a JSON file; what the readers throw.
+PathSet read_many(const job::InputSpec& input);
+
 /// The readers of rule files (read_number_column) and features (read_features).
 job::OptionInputs file_readers();
 

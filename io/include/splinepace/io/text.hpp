@@ -29,6 +29,12 @@ class OutputFile {
 
   /// @throws splinepace::Error (io_error) on a write error (a full disk).
   void write(std::string_view data);
+  /// False for stdout.
+  bool seekable() const;
+  /// Overwrites bytes already written, from `offset` (a header whose numbers are known only at
+  /// the end), then goes on at the end.
+  /// @throws splinepace::Error (io_error) on stdout or a write error.
+  void write_at(std::size_t offset, std::string_view data);
   /// @throws splinepace::Error (io_error) if flushing or renaming fails.
   void commit();
 

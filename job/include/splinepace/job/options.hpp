@@ -50,6 +50,8 @@ struct OptionInputs {
   std::function<NumberColumn(const std::string& path)> numbers;
   std::function<FeatureTable(const std::string& path)> features;
   std::function<double(const SpeedPoint&)> speed;
+  /// The front end gives many paths itself (Python's sample_many): --on-error applies.
+  bool many_paths = false;
 };
 
 /// The spec of `sample` options; reads the rule files they name, then validate()s it.

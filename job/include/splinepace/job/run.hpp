@@ -40,6 +40,11 @@ nlohmann::json run_sample(const SampleSpec& spec, const PointData& points, Sampl
 /// The same on a path fitted before (spec.fit and spec.input are not used).
 nlohmann::json run_sample(const SampleSpec& spec, const Path& path, SampleSink& sink);
 
+/// The columns a run of `spec` writes on paths of `dimension` (2 or 3), in order: --columns or
+/// all the run has; `many` puts the path column first (run_many).
+/// @throws Error (invalid_argument) for --columns naming a column the run does not have.
+std::vector<Column> sample_columns(const SampleSpec& spec, int dimension, bool many);
+
 /// The summary's warnings (one line each; the command prints them as "splinepace: warning: ...").
 std::vector<std::string> warnings(const nlohmann::json& summary);
 

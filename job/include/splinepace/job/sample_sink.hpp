@@ -14,7 +14,8 @@
 
 namespace splinepace::job {
 
-/// Consecutive samples [first, first + size) (0-based; sample k = first + i + 1) as columns.
+/// Consecutive rows [first, first + size) of the output (0-based) as columns. For one path row i
+/// is sample i + 1; over many paths the k and path columns say whose sample a row is.
 struct SampleChunk {
   std::size_t first = 0;
   std::size_t size = 0;
@@ -28,7 +29,7 @@ struct SampleChunk {
 /// What the sink is about to receive.
 struct SampleLayout {
   std::span<const Column> columns;  ///< the output's columns, in order (the chunks hold every column the run has)
-  std::size_t count = 0;            ///< samples in all
+  std::size_t count = 0;            ///< samples in all; 0 when not known before the end (many paths)
   unsigned parts = 1;               ///< workers that call prepare() at once
 };
 
@@ -47,6 +48,13 @@ class SampleSink {
   }
   /// Each chunk once, in order, on the thread that called run_sample, after its prepare()s.
   virtual void consume(const SampleChunk& chunk) = 0;
+  /// On the same thread, after each chunk (also when the sink keeps nothing): `done` of `total`
+  /// samples (one path) or paths (run_many, `unit` "paths"). Nothing by default.
+  virtual void progress(std::size_t done, std::size_t total, const char* unit) {
+    (void)done;
+    (void)total;
+    (void)unit;
+  }
 };
 
 /// A sink that keeps nothing: the run still places every sample (for its summary).

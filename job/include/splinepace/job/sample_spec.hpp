@@ -27,7 +27,13 @@ struct InputSpec {
   std::string path_id;   ///< the path of an SVG file
   std::optional<std::size_t> subpath;
   std::vector<std::string> coords;  ///< a CSV file's coordinate columns by name (empty: x, y[, z])
+  /// Many paths: the CSV column (or NDJSON key) that holds each row's path id; an .ndjson
+  /// (.jsonl) input is many paths with the key "id" without it.
+  std::string group_by;
 };
+
+/// True for many paths: --group-by, or an .ndjson or .jsonl file.
+bool many_paths(const InputSpec& input);
 
 enum class Curve { natural, catmull_rom, kochanek_bartels, bezier };
 
@@ -96,6 +102,10 @@ struct MethodSpec {
   PaperOptions paper;       ///< paper; its m1 is also the curvature rule's polyline axis
 };
 
+/// What a run over many paths does with a path that fails: stop the run (its error names the
+/// path), or leave the path out (listed in the summary).
+enum class OnError { stop, skip };
+
 struct SampleSpec {
   InputSpec input;
   FitSpec fit;
@@ -111,6 +121,7 @@ struct SampleSpec {
   std::size_t laps = 1;                 ///< closed paths: the rule runs over laps times the loop
   unsigned threads = 0;                 ///< workers (0: one per core); the samples do not depend on it
   std::string columns;                  ///< output columns, comma-separated (empty: all the run has)
+  OnError on_error = OnError::stop;     ///< many paths (run_many): a path that fails
 };
 
 /// Checks the values of a spec that do not need the points (counts, the time axis, laps,
