@@ -26,6 +26,9 @@ if(SPLINEPACE_BUILD_TESTS)
   add_test(NAME PipInstall COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install.sh ${PROJECT_SOURCE_DIR}
                                    ${CMAKE_CURRENT_BINARY_DIR}/pip-install)
   set_tests_properties(PipInstall PROPERTIES TIMEOUT 1200)
+  # splinepace.dask on a LocalCluster of two worker processes (Debian's python3-distributed).
+  add_test(NAME Dask COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests_dask)
+  set_tests_properties(Dask PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" TIMEOUT 900)
   set_tests_properties(python PROPERTIES ENVIRONMENT
                        "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SPLINEPACE_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples${cli}")
 endif()
