@@ -200,6 +200,7 @@ CsvTable parse_csv(std::string_view text, const std::string& source, const CsvOp
     }
     if (!reserved) {
       table.values.reserve(line_estimate * table.columns);
+      table.text.reserve(line_estimate * table.text_columns.size());
       reserved = true;
     }
     if (fields.size() != table.columns)
