@@ -638,7 +638,7 @@ TEST_F(Cli, FigureSvgsParseHoldTheirMarkersAndRender) {
                         "at most 100000 samples");
 }
 
-TEST_F(Cli, FastMethodStaysWithinItsCertifiedBound) {
+TEST_F(Cli, FastMethodStaysWithinItsBound) {
   for (const std::string tol : {"1e-6", "1e-3"}) {
     const Result r = run({"sample", "--in", figure8(), "--extra", "last", "--count", "2001", "--method", "fast",
                           "--tolerance", tol, "--format", "json"});

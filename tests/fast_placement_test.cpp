@@ -29,7 +29,7 @@ void check(const CubicSpline<D>& spline, std::size_t m, double relative) {
     const double exact = table.length_at(SegmentParam{s.segment, s.t});
     worst = std::max(worst, std::fabs(exact - s.target));
   }
-  // The bound is certified by measurement at build time, with a factor of 2 and the tail:
+  // The bound is estimated from measurements at build time, with a factor of 2 and the tail:
   // the true error stays below it (and rounding of s itself, a few ulps of L).
   EXPECT_LE(worst, inverse.error_bound() + 8 * DBL_EPSILON * L);
   EXPECT_EQ(placer.place(L).point, spline.path_end_point());
@@ -38,7 +38,7 @@ void check(const CubicSpline<D>& spline, std::size_t m, double relative) {
 
 }  // namespace
 
-TEST(FastPlacement, RandomCurvesStayWithinTheCertifiedBound) {
+TEST(FastPlacement, RandomCurvesStayWithinTheBound) {
   for (unsigned seed : {1u, 2u, 3u}) {
     const auto s2 = fit_cubic_spline<2>(test::to_vecs<2>(reference::random_walk(200, 2, seed)), {});
     check(s2, 20000, 1e-6);

@@ -46,7 +46,8 @@ class FastInverse {
 
   const ArcLengthTable<D>& table() const { return *table_; }
   double tolerance() const { return tolerance_; }
-  /// The largest certified error |s(t(s)) - s| over the path (arc-length units).
+  /// The bound on the error |s(t(s)) - s| over the path (arc-length units): estimated from the
+  /// errors measured at build time (twice the largest, plus the table's accuracy), not proven.
   double error_bound() const { return bound_; }
   std::size_t piece_count() const { return start_.size(); }
 

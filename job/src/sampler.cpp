@@ -218,7 +218,7 @@ double WalkSampler<D>::fill(Scratch<D>& sc, std::size_t first, std::size_t n, Ch
       FastPlacer<D> placer(*inverse_);
       for (std::size_t j = 0; j < n; ++j) out[j] = placer.place(in[j]);
     }
-    // The fast method's s is the target, within the certified bound; --verify measures it.
+    // The fast method's s is the target, within its estimated bound; --verify measures it.
     if (verify_)
       for (std::size_t j = 0; j < n; ++j) out[j].s = table.length_at(SegmentParam{out[j].segment, out[j].t});
   } else if (sorted) {
@@ -241,7 +241,7 @@ double WalkSampler<D>::fill(Scratch<D>& sc, std::size_t first, std::size_t n, Ch
 
 template <int D>
 SamplerReport WalkSampler<D>::report(double measured) const {
-  // Without --verify the fast method's own error is its certified bound.
+  // Without --verify the fast method's own error is its estimated bound.
   return {fast_ && !verify_ ? inverse_->error_bound() : measured, step_, std::nullopt};
 }
 
