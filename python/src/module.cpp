@@ -395,6 +395,21 @@ py::dict sample_many(const py::sequence& paths, const std::optional<std::vector<
   return sink.result(summary);
 }
 
+/// A vector per element of `tau`: an array of shape tau.shape + (D,).
+template <class F>
+py::object per_tau(const py::array_t<double, py::array::forcecast>& tau, F value) {
+  using V = decltype(value(0.0));
+  constexpr int D = static_cast<int>(std::tuple_size_v<decltype(V::c)>);
+  std::vector<py::ssize_t> shape(tau.shape(), tau.shape() + tau.ndim());
+  shape.push_back(D);
+  py::array_t<double> out(shape);
+  for (py::ssize_t i = 0; i < tau.size(); ++i) {
+    const V p = value(tau.data()[i]);
+    for (int c = 0; c < D; ++c) out.mutable_data()[i * D + c] = p[static_cast<std::size_t>(c)];
+  }
+  return std::move(out);
+}
+
 py::object report(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 /// measure() and implicit(): the command's report of the curve, as a dict.
@@ -445,30 +460,16 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("summary", [](const PySpline& s) { return report(s.path.summary()); },
                              "what a run's summary says of the fit (input, curve, end, ...)")
       .def("evaluate", [](const PySpline& s, const py::array_t<double, py::array::forcecast>& tau) {
-            return s.path.visit([&](auto& f) -> py::object {
-              constexpr int D = std::remove_reference_t<decltype(f.spline)>::dimension;
-              std::vector<py::ssize_t> shape(tau.shape(), tau.shape() + tau.ndim());
-              shape.push_back(D);
-              py::array_t<double> out(shape);
-              for (py::ssize_t i = 0; i < tau.size(); ++i) {
-                const auto p = f.spline.position(tau.data()[i]);
-                for (int c = 0; c < D; ++c) out.mutable_data()[i * D + c] = p[static_cast<std::size_t>(c)];
-              }
-              return std::move(out);
+            return s.path.visit([&](auto& f) {
+              return per_tau(tau, [&](double t) { return f.spline.position(t); });
             });
           }, py::arg("tau"), "the point(s) at global parameter tau (array of shape tau.shape + (dim,))")
       .def("derivative", [](const PySpline& s, const py::array_t<double, py::array::forcecast>& tau, int order) {
-            return s.path.visit([&](auto& f) -> py::object {
-              constexpr int D = std::remove_reference_t<decltype(f.spline)>::dimension;
-              std::vector<py::ssize_t> shape(tau.shape(), tau.shape() + tau.ndim());
-              shape.push_back(D);
-              py::array_t<double> out(shape);
-              for (py::ssize_t i = 0; i < tau.size(); ++i) {
-                const SegmentParam at = f.spline.locate(tau.data()[i]);
-                const auto p = f.spline.derivative(at.segment, at.t, order);
-                for (int c = 0; c < D; ++c) out.mutable_data()[i * D + c] = p[static_cast<std::size_t>(c)];
-              }
-              return std::move(out);
+            return s.path.visit([&](auto& f) {
+              return per_tau(tau, [&](double t) {
+                const SegmentParam at = f.spline.locate(t);
+                return f.spline.derivative(at.segment, at.t, order);
+              });
             });
           }, py::arg("tau"), py::arg("order") = 1, "d^order P / dtau^order at tau (order 1, 2 or 3)")
       .def("s", [](const PySpline& s, const py::array_t<double, py::array::forcecast>& tau) {

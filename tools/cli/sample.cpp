@@ -75,6 +75,34 @@ class ProgressSink final : public job::SampleSink {
   Clock::time_point last_ = start_;
 };
 
+/// Where a run's samples go: the --out file (CSV, JSON or .npy, written completely or not at
+/// all) or, with --summary-only, nowhere; finish() ends the file and commits it, or prints the
+/// summary, after the warnings.
+class RunOutput {
+ public:
+  RunOutput(const OutputArgs& a, io::OutputFormat format, const PathSet* paths = nullptr) {
+    if (a.summary_only) return;
+    out_.emplace(a.out);
+    file_.emplace(*out_, format, paths);
+  }
+  job::SampleSink& sink() { return file_ ? static_cast<job::SampleSink&>(*file_) : discard_; }
+  void finish(nlohmann::json& summary, double t_read) {
+    summary["timings_ms"]["read"] = t_read;
+    for (const std::string& w : job::warnings(summary)) std::cerr << "splinepace: warning: " << w << "\n";
+    if (file_) {
+      file_->finish(summary);
+      out_->commit();
+    } else {
+      std::cout << summary.dump(2) << "\n";
+    }
+  }
+
+ private:
+  std::optional<io::OutputFile> out_;
+  std::optional<io::SampleFileSink> file_;
+  job::DiscardingSink discard_;
+};
+
 /// Many paths (--group-by, NDJSON): the job layer's run_many; no plots.
 int run_many_paths(const job::SampleSpec& spec, const OutputArgs& a, io::OutputFormat format,
                    Clock::time_point t_start) {
@@ -82,24 +110,11 @@ int run_many_paths(const job::SampleSpec& spec, const OutputArgs& a, io::OutputF
   if (!a.summary_only) refuse_overwriting_input(spec.input.in, a.out);
   const PathSet paths = io::read_many(spec.input);
   const double t_read = ms_since(t_start);
-  std::optional<io::OutputFile> out;
-  std::optional<io::SampleFileSink> file;
-  job::DiscardingSink discard;
-  if (!a.summary_only) {
-    out.emplace(a.out);
-    file.emplace(*out, format, &paths);
-  }
-  ProgressSink sink(file ? static_cast<job::SampleSink&>(*file) : discard);
+  RunOutput output(a, format, &paths);
+  ProgressSink sink(output.sink());
   nlohmann::json summary = job::run_many(spec, paths, sink);
   sink.clear();
-  summary["timings_ms"]["read"] = t_read;
-  for (const std::string& w : job::warnings(summary)) std::cerr << "splinepace: warning: " << w << "\n";
-  if (file) {
-    file->finish(summary);
-    out->commit();
-  } else {
-    std::cout << summary.dump(2) << "\n";
-  }
+  output.finish(summary, t_read);
   return 0;
 }
 
@@ -167,25 +182,12 @@ int run_sample(const job::OptionList& options, const OutputArgs& a) {
       usage_error("--svg and --animate plot at most " + std::to_string(max_plot_samples) + " samples; this run has " +
                   std::to_string(count));
   }
-  std::optional<io::OutputFile> out;
-  std::optional<io::SampleFileSink> file;
-  job::DiscardingSink discard;
-  if (!a.summary_only) {
-    out.emplace(a.out);
-    file.emplace(*out, format);
-  }
-  ProgressSink sink(file ? static_cast<job::SampleSink&>(*file) : discard);
+  RunOutput output(a, format);
+  ProgressSink sink(output.sink());
   PlotSink plot(sink);
   nlohmann::json summary = job::run_sample(spec, path, plots ? static_cast<job::SampleSink&>(plot) : sink);
   sink.clear();
-  summary["timings_ms"]["read"] = t_read;
-  for (const std::string& w : job::warnings(summary)) std::cerr << "splinepace: warning: " << w << "\n";
-  if (file) {
-    file->finish(summary);
-    out->commit();
-  } else {
-    std::cout << summary.dump(2) << "\n";
-  }
+  output.finish(summary, t_read);
   if (plots) write_plots(a, spec, path, plot.samples(), summary);
   return 0;
 }
