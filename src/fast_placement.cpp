@@ -287,6 +287,14 @@ std::size_t FastInverse<D>::piece_of(double s) const {
 }
 
 template <int D>
+void FastInverse<D>::place_in_piece(std::size_t p, const double* targets, std::size_t count, Sample<D>* out) const {
+  const CubicSpline<D>& spline = table_->spline();
+  const kernels::FastPiece<D> piece{&spline.segments()[segment_[p]], segment_[p], spline.knots()[segment_[p]], mid_[p],
+                                    inv_half_[p], range_[p][0], range_[p][1], coeff_[p].data()};
+  kernels::active().fast<D>()(piece, targets, count, out);
+}
+
+template <int D>
 void FastInverse<D>::place_sorted(std::span<const double> targets, std::span<Sample<D>> out) const {
   if (out.size() != targets.size()) throw Error(ErrorCode::invalid_argument, "place_sorted: out has the wrong size");
   const CubicSpline<D>& spline = table_->spline();
@@ -299,7 +307,6 @@ void FastInverse<D>::place_sorted(std::span<const double> targets, std::span<Sam
   for (std::size_t j = 1; j < n; ++j) decreasing |= static_cast<unsigned>(!(targets[j] >= targets[j - 1]));
   if (decreasing) throw Error(ErrorCode::invalid_argument, "place_sorted: targets must be non-decreasing");
   std::size_t k = 0;
-  const kernels::FastPieceKernel<D> place_piece = kernels::active().fast<D>();
   // From the first target's piece (a binary search): a caller streaming chunks of a long
   // run would otherwise walk the pieces from the start for every chunk.
   for (std::size_t p = pieces ? piece_of(targets[0]) : 0; p < pieces && k < n; ++p) {
@@ -313,9 +320,7 @@ void FastInverse<D>::place_sorted(std::span<const double> targets, std::span<Sam
       const auto to = targets.begin() + static_cast<std::ptrdiff_t>(std::min(n, k + step));
       last = k < n && targets[k] >= end ? k : static_cast<std::size_t>(std::lower_bound(from, to, end) - targets.begin());
     }
-    const kernels::FastPiece<D> piece{&spline.segments()[segment_[p]], segment_[p], spline.knots()[segment_[p]], mid_[p],
-                                      inv_half_[p], range_[p][0], range_[p][1], coeff_[p].data()};
-    place_piece(piece, targets.data() + k, last - k, out.data() + k);
+    place_in_piece(p, targets.data() + k, last - k, out.data() + k);
     k = last;
   }
   // The ends are the data points themselves (0 can only lead, the total only trail).
@@ -346,10 +351,9 @@ Sample<D> FastPlacer<D>::place(double target) {
   for (int steps = 0; steps < 4 && p + 1 < f.piece_count() && target >= f.piece_start(p + 1); ++steps) ++p;
   if (!(target >= f.piece_start(p) && target < f.piece_end(p))) p = f.piece_of(target);
   piece_ = p;
-  const std::size_t i = f.segment(p);
-  const Segment<D>& seg = spline.segments()[i];
-  const double t = f.param(p, target);
-  return {i, t, spline.knots()[i] + t, seg.position(t), target, target};
+  Sample<D> out;
+  f.place_in_piece(p, &target, 1, &out);
+  return out;
 }
 
 template class FastInverse<2>;

@@ -103,6 +103,12 @@ Motion speed_motion(const ArcLengthTable<D>& table, std::size_t count, const Spe
                                                  number(p.s_fraction) + "); it must be finite and > 0 everywhere");
     return v;
   };
+  // In the search below a speed of exactly 0 is what is being looked for: it is reported as a
+  // zero found near a place (the same message whether rounding lands on 0 or just above it).
+  const auto searched = [&](SegmentParam at) {
+    const double v = speed(path_point(table, at));
+    return v == 0.0 ? 0.0 : checked(at);
+  };
   // Scan in path order first, so that an error names the first place where v goes bad.
   const std::size_t n = spline.path_segment_count();
   constexpr int scan = 16;
@@ -126,13 +132,13 @@ Motion speed_motion(const ArcLengthTable<D>& table, std::size_t count, const Spe
       double lo = h * std::max(j - 1, 0) / scan, hi = h * std::min(j + 1, scan) / scan;
       constexpr double g = 0.6180339887498949;
       double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-      double f1 = checked({i, x1}), f2 = checked({i, x2}), best = std::min({v[j], f1, f2});
+      double f1 = searched({i, x1}), f2 = searched({i, x2}), best = std::min({v[j], f1, f2});
       double at = f1 < f2 ? x1 : x2;
       for (int it = 0; it < 80 && hi - lo > 0.0; ++it) {
         if (f1 < f2) {
-          hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = checked({i, x1});
+          hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = searched({i, x1});
         } else {
-          lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = checked({i, x2});
+          lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = searched({i, x2});
         }
         if (std::min(f1, f2) < best) best = std::min(f1, f2), at = f1 < f2 ? x1 : x2;
       }

@@ -138,7 +138,7 @@ TEST_F(Cli, ASpeedThatReachesZeroIsRefused) {
   const std::string fig = figure8();
   expect_one_line_error(run({"sample", "--in", fig, "--extra", "last", "--rule", "speed", "--speed-expr", "abs(s-0.5)",
                              "--count", "11", "--fps", "10"}),
-                        1, "at arc length 304.73");
+                        1, "falls to 0 near arc length 304.73");
   expect_one_line_error(run({"sample", "--in", fig, "--extra", "last", "--rule", "speed", "--speed-expr", "abs(y-10)",
                              "--count", "11"}),
                         1, "near arc length 162.38");

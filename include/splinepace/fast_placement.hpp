@@ -38,6 +38,9 @@ namespace splinepace {
 inline constexpr std::size_t fast_inverse_terms = 13;
 
 template <int D>
+class FastPlacer;
+
+template <int D>
 class FastInverse {
  public:
   /// Holds a pointer to the table: the table (and its spline) must outlive this.
@@ -53,15 +56,6 @@ class FastInverse {
 
   /// The piece holding arc length s (the last for the path length).
   std::size_t piece_of(double s) const;
-  /// t(s) on piece p (the caller guarantees s lies in it), within the piece's parameter
-  /// range (as the build measured it).
-  double param(std::size_t p, double s) const {
-    const double u = (s - mid_[p]) * inv_half_[p];
-    const double* c = coeff_[p].data();
-    double r = c[fast_inverse_terms - 1];
-    for (std::size_t i = fast_inverse_terms - 1; i-- > 0;) r = r * u + c[i];
-    return std::min(std::max(r, range_[p][0]), range_[p][1]);
-  }
   std::size_t segment(std::size_t p) const { return segment_[p]; }
   /// Places non-decreasing targets into `out` (same size) piece by piece: the inner loop over
   /// the targets of one piece has no search and no branches, so it pipelines (and vectorizes).
@@ -72,6 +66,10 @@ class FastInverse {
   double piece_end(std::size_t p) const { return p + 1 < start_.size() ? start_[p + 1] : end_; }
 
  private:
+  friend class FastPlacer<D>;
+  /// Places `count` targets of piece p with the processor's kernel: place_sorted and FastPlacer
+  /// share it, so that a batch and one target at a time give the same bits.
+  void place_in_piece(std::size_t p, const double* targets, std::size_t count, Sample<D>* out) const;
   /// Builds [t0, t1] of a segment (s0 = s(t0)), halving until the tolerance is met; returns
   /// the arc length at t1.
   double build_piece(std::size_t segment, double t0, double t1, double s0, int depth);
