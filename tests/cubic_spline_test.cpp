@@ -231,12 +231,7 @@ TEST(CubicSpline, RejectsBadInput) {
   const std::vector<Vec2> dup{{{0, 0}}, {{1, 1}}, {{1, 1}}, {{2, 0}}};
   EXPECT_THAT([&] { fit_cubic_spline<2>(dup); },
               ThrowsMessage<Error>(HasSubstr("points[1] and points[2] coincide")));
-  try {
-    fit_cubic_spline<2>(dup);
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::coincident_points);
-    EXPECT_EQ(e.item(), 2u);
-  }
+  EXPECT_THAT([&] { fit_cubic_spline<2>(dup); }, test::throws_error_at(ErrorCode::coincident_points, 2));
   const std::vector<Vec2> nan{{{0, 0}}, {{NAN, 1}}};
   EXPECT_THAT([&] { fit_cubic_spline<2>(nan); }, ThrowsMessage<Error>(HasSubstr("points[1].x is NaN")));
   const std::vector<Vec2> inf{{{0, 0}}, {{1, -INFINITY}}};

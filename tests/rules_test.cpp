@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "splinepace/error.hpp"
+#include "test_support.hpp"
 
 using namespace splinepace;
 using ::testing::HasSubstr;
@@ -45,12 +46,8 @@ TEST(Rules, LinearMapRejectsBadPositions) {
               ThrowsMessage<Error>(HasSubstr("all relative positions are equal")));
   EXPECT_THAT([] { map_to_targets(std::vector<double>{0, NAN, 1}, 1.0); },
               ThrowsMessage<Error>(HasSubstr("relative position 2 is not finite")));
-  try {
-    map_to_targets(std::vector<double>{0, 2, 1}, 1.0);
-  } catch (const Error& e) {
-    EXPECT_EQ(e.item(), 2u);
-    EXPECT_EQ(e.code(), ErrorCode::bad_rule_input);
-  }
+  EXPECT_THAT([] { map_to_targets(std::vector<double>{0, 2, 1}, 1.0); },
+              test::throws_error_at(ErrorCode::bad_rule_input, 2));
 }
 
 TEST(Rules, IncrementsAccumulateFromZero) {
@@ -82,12 +79,8 @@ TEST(Rules, IncrementsRejectBadValues) {
   EXPECT_THAT([] { increments_positions(std::vector<double>{1e308, 1e308}); },
               ThrowsMessage<Error>(HasSubstr("overflow at increment 2")));
   EXPECT_THROW(increments_positions(std::vector<double>{}), Error);
-  try {
-    increments_positions(std::vector<double>{1, 2, NAN});
-  } catch (const Error& e) {
-    EXPECT_EQ(e.item(), 2u);
-    EXPECT_EQ(e.code(), ErrorCode::bad_rule_input);
-  }
+  EXPECT_THAT([] { increments_positions(std::vector<double>{1, 2, NAN}); },
+              test::throws_error_at(ErrorCode::bad_rule_input, 2));
   // All zero: valid increments, but the motion covers no distance.
   EXPECT_THROW(map_to_targets(increments_positions(std::vector<double>{0, 0}), 1.0), Error);
 }
