@@ -52,6 +52,8 @@ struct PanelBuilder {
   LargeVector<double>& starts;
   LargeVector<double>& lengths;
   std::size_t first;  // this segment's first entry in starts
+  ArcLengthLimits limits;
+  bool unresolved = false;  // a panel was kept at a cap without meeting the tolerance
 
   /// `whole` is the 8-point rule on [a, b], which the parent computed as one of its halves.
   void adapt(double a, double b, double whole, int depth) {
@@ -63,7 +65,9 @@ struct PanelBuilder {
     const bool resolved = err <= tol * ((b - a) / seg.h) || err <= 4 * DBL_EPSILON * halves;
     // The depth and panel budgets only bound pathological input; smooth or cusped
     // segments resolve far earlier.
-    if (resolved || depth >= 60 || starts.size() - first >= 4096 || !(mid > a && mid < b)) {
+    if (resolved || depth >= limits.max_depth || starts.size() - first >= limits.max_panels_per_segment ||
+        !(mid > a && mid < b)) {
+      unresolved |= !resolved;
       starts.push_back(a);
       lengths.push_back(halves);
       return;
@@ -78,8 +82,9 @@ template <int D>
 struct SegmentPanels {
   LargeVector<double> starts, lengths;  // large: huge pages, as fresh memory costs more than the work
   LargeVector<std::size_t> count;
+  std::vector<std::size_t> unresolved;  // segments whose refinement stopped at a cap
 
-  void build(std::span<const Segment<D>> segs, std::size_t begin, std::size_t end) {
+  void build(std::span<const Segment<D>> segs, std::size_t begin, std::size_t end, ArcLengthLimits limits) {
     for (std::size_t i = begin; i < end; ++i) {
       const Segment<D>& seg = segs[i];
       // Cut at the speed minima that come near zero (below 1/8 of the larger end speed):
@@ -99,9 +104,10 @@ struct SegmentPanels {
         rough += pieces[k];
       }
       const std::size_t before = starts.size();
-      PanelBuilder<D> builder{seg, arc_length_relative_accuracy * rough, starts, lengths, before};
+      PanelBuilder<D> builder{seg, arc_length_relative_accuracy * rough, starts, lengths, before, limits};
       for (std::size_t k = 0; k + 1 < n_cuts; ++k) builder.adapt(cuts[k], cuts[k + 1], pieces[k], 0);
       count.push_back(starts.size() - before);
+      if (builder.unresolved) unresolved.push_back(i);
     }
   }
 };
@@ -109,7 +115,8 @@ struct SegmentPanels {
 }  // namespace
 
 template <int D>
-ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline, unsigned threads) : spline_(&spline) {
+ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline, unsigned threads, ArcLengthLimits limits)
+    : spline_(&spline) {
   const auto segs = spline.segments();
   const std::size_t n = segs.size();
   const unsigned ranges = detail::range_count(n, threads, 2048);
@@ -118,9 +125,12 @@ ArcLengthTable<D>::ArcLengthTable(const CubicSpline<D>& spline, unsigned threads
     part.starts.reserve(8 * n / ranges);
     part.lengths.reserve(8 * n / ranges);
   }
-  detail::run_ranges(n, ranges, [&](unsigned w, std::size_t begin, std::size_t end) { parts[w].build(segs, begin, end); });
+  detail::run_ranges(n, ranges, [&](unsigned w, std::size_t begin, std::size_t end) { parts[w].build(segs, begin, end, limits); });
   std::size_t panels = 0;
-  for (const auto& part : parts) panels += part.starts.size();
+  for (const auto& part : parts) {
+    panels += part.starts.size();
+    unresolved_.insert(unresolved_.end(), part.unresolved.begin(), part.unresolved.end());
+  }
   knot_length_.assign(n + 1, 0.0);
   segment_length_.assign(n, 0.0);
   segment_panel_.assign(n + 1, 0);

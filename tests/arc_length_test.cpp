@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "splinepace/error.hpp"
@@ -166,13 +167,34 @@ TEST(ArcLength, LongSegmentsFindTheirStops) {
   options.end = EndCondition::not_a_knot;
   const auto spline = fit_cubic_spline<2>(points, options);
   const ArcLengthTable<2> table(spline);
+  // Independent of the panels and of Gauss–Legendre: adaptive Simpson in long double on the
+  // same cubics, at the table's claimed accuracy.
+  const auto ref = reference::from_segments(spline.segments(), 2);
+  const reference::ArcLengthAlong along(ref, 1e-17L);
   for (std::size_t i = 0; i < spline.segments().size(); ++i) {
-    const Segment<2>& seg = spline.segments()[i];
-    // Independent of the panels: 10^5 equal pieces, each by the 8-point rule (a stop inside
-    // one piece costs at most that piece's error, far below the tolerance).
-    double reference = 0.0;
-    const int n = 100000;
-    for (int k = 0; k < n; ++k) reference += gauss_arc_length(seg, seg.h * k / n, seg.h * (k + 1) / n);
-    EXPECT_NEAR(table.segment_length(i), reference, 1e-10 * reference) << "segment " << i + 1;
+    const double r = static_cast<double>(along.segment_length(i));
+    EXPECT_NEAR(table.segment_length(i), r, arc_length_relative_accuracy * r) << "segment " << i + 1;
+  }
+  EXPECT_TRUE(table.unresolved_segments().empty());
+}
+
+// A segment whose refinement stops at a cap is listed, never silently taken as accurate: with
+// no halving allowed, exactly the segments the default table refines further are listed, and
+// the others keep their lengths bitwise.
+TEST(ArcLength, SegmentsStoppedAtTheCapAreListed) {
+  const auto spline = fit_cubic_spline<2>(test::to_vecs<2>(reference::random_walk(40, 2, 5)), {});
+  const ArcLengthTable<2> full(spline);
+  EXPECT_TRUE(full.unresolved_segments().empty());
+  for (const ArcLengthLimits limits : {ArcLengthLimits{0, 4096}, ArcLengthLimits{60, 1}}) {
+    const ArcLengthTable<2> capped(spline, 1, limits);
+    const auto listed = capped.unresolved_segments();
+    EXPECT_FALSE(listed.empty());
+    EXPECT_TRUE(std::is_sorted(listed.begin(), listed.end()));
+    const auto panels = [](const ArcLengthTable<2>& t, std::size_t i) { return t.first_panel(i + 1) - t.first_panel(i); };
+    for (std::size_t i = 0; i < spline.segments().size(); ++i) {
+      const bool is_listed = std::find(listed.begin(), listed.end(), i) != listed.end();
+      if (is_listed) EXPECT_GT(panels(full, i), panels(capped, i)) << "segment " << i + 1;
+      else EXPECT_EQ(capped.segment_length(i), full.segment_length(i)) << "segment " << i + 1;
+    }
   }
 }

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <cstddef>
 #include <random>
 #include <stdexcept>
@@ -164,7 +163,8 @@ inline Spline fit(std::vector<std::vector<double>> pts, Param param, Ends ends,
 
 /// Adaptive Simpson on [a, b] given f at a, the midpoint and b and the whole-interval estimate;
 /// absolute tolerance tol, with Richardson's correction.
-inline Real adaptive_simpson(const std::function<Real(Real)>& f, Real a, Real b, Real fa, Real fm, Real fb, Real whole,
+template <class F>
+Real adaptive_simpson(const F& f, Real a, Real b, Real fa, Real fm, Real fb, Real whole,
                              Real tol, int depth) {
   const Real m = (a + b) / 2, lm = (a + m) / 2, rm = (m + b) / 2;
   const Real flm = f(lm), frm = f(rm);
@@ -177,7 +177,8 @@ inline Real adaptive_simpson(const std::function<Real(Real)>& f, Real a, Real b,
 
 /// The integral of f over [a, b] (0 for b <= a) to absolute tolerance tol, in long double: an
 /// integrator independent of the library's Gauss–Legendre rules.
-inline Real integrate(const std::function<Real(Real)>& f, Real a, Real b, Real tol) {
+template <class F>
+Real integrate(const F& f, Real a, Real b, Real tol) {
   if (b <= a) return 0;
   const Real fa = f(a), fm = f((a + b) / 2), fb = f(b);
   return adaptive_simpson(f, a, b, fa, fm, fb, (b - a) / 6 * (fa + 4 * fm + fb), tol, 0);
@@ -203,6 +204,59 @@ inline Real arc_length_to(const Spline& s, Real tau, Real rel_tol = 1e-17L) {
   for (std::size_t i = 0; i < seg; ++i) total += arc_length(s, i, 0, s.h[i], rel_tol * s.h[i]);
   return total + arc_length(s, seg, 0, t, rel_tol * s.h[seg]);
 }
+
+/// The library's own spline in long double (the same coefficients, segment by segment, t in
+/// [0, h]): for checking the library's quadrature and placement on exactly its curve, apart
+/// from the fit's rounding. `Segments` is a range of splinepace::Segment<D>.
+template <class Segments>
+inline Spline from_segments(const Segments& segments, int dim) {
+  Spline s;
+  s.dim = dim;
+  s.coef.resize(static_cast<std::size_t>(dim));
+  for (const auto& seg : segments) {
+    s.h.push_back(seg.h);
+    for (std::size_t c = 0; c < static_cast<std::size_t>(dim); ++c)
+      s.coef[c].push_back({seg.a[0][c], seg.a[1][c], seg.a[2][c], seg.a[3][c]});
+  }
+  return s;
+}
+
+/// Arc lengths from the start of the curve to points (segment, t) taken in increasing order,
+/// each an increment from the previous point by adaptive Simpson in long double, to about
+/// `rel` of each segment's length in all (the increments' tolerances are shares of it).
+class ArcLengthAlong {
+ public:
+  ArcLengthAlong(const Spline& s, Real rel) : s_(s), rel_(rel), start_(s.segments() + 1, 0), length_(s.segments()) {
+    for (std::size_t i = 0; i < s.segments(); ++i) {
+      // The tolerance from the chord, which the arc length is at least (the midpoint rule's
+      // estimate where the segment closes on itself).
+      Real chord2 = 0;
+      for (int d = 0; d < s.dim; ++d) {
+        const Real c = s.value(d, i, s.h[i]) - s.value(d, i, 0);
+        chord2 += c * c;
+      }
+      const Real scale = chord2 > 0 ? std::sqrt(chord2) : s.h[i] * s.speed(i, s.h[i] / 2);
+      length_[i] = arc_length(s, i, 0, s.h[i], rel * scale);
+      start_[i + 1] = start_[i] + length_[i];
+    }
+  }
+  Real segment_length(std::size_t i) const { return length_[i]; }
+  Real total() const { return start_.back(); }
+  /// s at (segment i, local t); a point before the previous one restarts from its segment.
+  Real at(std::size_t i, Real t) {
+    if (i != seg_ || t < t_) seg_ = i, t_ = 0, s_at_ = start_[i];
+    s_at_ += arc_length(s_, i, t_, t, rel_ * length_[i] * (t - t_) / s_.h[i]);
+    t_ = t;
+    return s_at_;
+  }
+
+ private:
+  const Spline& s_;
+  Real rel_;
+  std::vector<Real> start_, length_;
+  std::size_t seg_ = 0;
+  Real t_ = 0, s_at_ = 0;
+};
 
 /// Random-walk points: n points in dim dimensions with step lengths in [0.2, 1.8] * scale.
 inline std::vector<std::vector<double>> random_walk(std::size_t n, int dim, unsigned seed, double scale = 1.0) {

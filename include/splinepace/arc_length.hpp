@@ -6,7 +6,9 @@
 // at the minima of the speed |P'(t)|: at a cusp the speed has a kink there (|P'| ~ |t - t0|),
 // and on either side it is smooth again. Panel-start arc lengths are summed with
 // compensation. Any length inside a panel is then one 8-point rule from the panel start,
-// which is at least as accurate as the panel's own rule. Total error <= 1e-14 L.
+// which is at least as accurate as the panel's own rule. The total error is estimated (not
+// proven) at <= 1e-14 L: the panels' test compares the rule with itself on halves, and a segment
+// whose refinement stops at a cap instead is listed by unresolved_segments().
 //
 // Why shorter intervals are safe with fewer points: the n-point rule's error on an
 // interval of width w, for an integrand analytic in a Bernstein ellipse of half-width
@@ -86,6 +88,15 @@ inline double gauss_arc_length(const Segment<D>& seg, double t0, double t1) {
   return gauss_rule_arc_length<GaussLegendre8>(seg, t0, t1);
 }
 
+/// The caps of the table's refinement, which only bound pathological input (smooth or cusped
+/// segments resolve far earlier): a segment that reaches one is listed by
+/// ArcLengthTable::unresolved_segments(). Lower caps are for tests and for trading accuracy
+/// for a bounded build.
+struct ArcLengthLimits {
+  int max_depth = 60;                          ///< halvings of a segment's interval
+  std::size_t max_panels_per_segment = 4096;   ///< panels of one segment
+};
+
 /// Arc-length table of a spline. Holds a pointer to the spline: the spline must outlive it.
 template <int D>
 class ArcLengthTable {
@@ -93,7 +104,7 @@ class ArcLengthTable {
   /// `threads` workers find the panels of contiguous ranges of segments (0: one per core);
   /// the table is the same for any number of them (the sums run in one order afterwards).
   /// @throws Error (degenerate_geometry) if a length is not finite.
-  explicit ArcLengthTable(const CubicSpline<D>& spline, unsigned threads = 1);
+  explicit ArcLengthTable(const CubicSpline<D>& spline, unsigned threads = 1, ArcLengthLimits limits = {});
 
   const CubicSpline<D>& spline() const { return *spline_; }
   /// Length of the sampled range P_1..P_n (the run-out of an additional point excluded).
@@ -106,6 +117,10 @@ class ArcLengthTable {
   /// would lose the digits of a short segment late in a long path).
   double segment_length(std::size_t segment) const { return segment_length_[segment]; }
   std::size_t panel_count() const { return panel_t_.size(); }
+  /// Segments (0-based, ascending) whose refinement stopped at a cap (ArcLengthLimits, or a
+  /// panel too narrow to halve) before the panels agreed with their halves: their lengths are
+  /// not known to the table's accuracy. Empty for any curve but pathological ones.
+  std::span<const std::size_t> unresolved_segments() const { return unresolved_; }
 
   /// s at (segment, t).
   double length_at(SegmentParam at) const;
@@ -137,6 +152,7 @@ class ArcLengthTable {
   const CubicSpline<D>* spline_;
   LargeVector<double> knot_length_;
   LargeVector<double> segment_length_;
+  std::vector<std::size_t> unresolved_;
   LargeVector<std::size_t> segment_panel_;  // first panel of each segment (+ sentinel)
   LargeVector<std::size_t> panel_seg_;
   LargeVector<double> panel_t_;

@@ -2,6 +2,7 @@
 #include "splinepace/job/path.hpp"
 
 #include <chrono>
+#include <vector>
 
 #include "names.hpp"
 #include "splinepace/error.hpp"
@@ -126,6 +127,10 @@ nlohmann::json Path::summary() const {
     if (fit_.curve == Curve::natural) j["param"] = names::name_of(names::params, fit_.param);
     j["extra"] = names::name_of(names::extras, fit_.extra);
     if (fit_.curve == Curve::catmull_rom || fit_.curve == Curve::kochanek_bartels) j["alpha"] = fit_.alpha;
+    // 1-based, as the segments are numbered everywhere else.
+    std::vector<std::size_t> unresolved;
+    for (const std::size_t i : f.table.unresolved_segments()) unresolved.push_back(i + 1);
+    j["arc_length"] = {{"panels", f.table.panel_count()}, {"unresolved_segments", unresolved}};
     return j;
   });
 }

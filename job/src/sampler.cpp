@@ -239,10 +239,27 @@ double WalkSampler<D>::fill(Scratch<D>& sc, std::size_t first, std::size_t n, Ch
   return worst;
 }
 
+namespace {
+
+/// Says so when the arc-length table could not resolve some segment to its accuracy (the
+/// refinement stopped at its cap): every error the summary reports rests on the table.
+template <int D>
+std::optional<std::string> table_warning(const ArcLengthTable<D>& table) {
+  const auto unresolved = table.unresolved_segments();
+  if (unresolved.empty()) return std::nullopt;
+  return "the arc length of " + std::to_string(unresolved.size()) +
+         (unresolved.size() == 1 ? " segment" : " segments") + " (the first, segment " +
+         std::to_string(unresolved.front() + 1) +
+         ") did not settle before the refinement's cap: their lengths, and the samples on them, may be less "
+         "accurate than 1e-14 of the segment; see arc_length.unresolved_segments";
+}
+
+}  // namespace
+
 template <int D>
 SamplerReport WalkSampler<D>::report(double measured) const {
   // Without --verify the fast method's own error is its estimated bound.
-  return {fast_ && !verify_ ? inverse_->error_bound() : measured, step_, std::nullopt};
+  return {fast_ && !verify_ ? inverse_->error_bound() : measured, step_, table_warning(f_.table)};
 }
 
 template <int D>
@@ -262,6 +279,7 @@ void WalkSampler<D>::summarize(nlohmann::json& j, double measured) const {
   const SamplerReport r = report(measured);
   j["max_abs_s_error"] = r.max_abs_s_error;
   j["max_rel_step_error"] = r.max_abs_s_error / step_;
+  if (r.warning) j["warnings"] = {*r.warning};
 }
 
 // ---- the paper's method ----------------------------------------------------------------------
@@ -318,14 +336,14 @@ SamplerReport PaperSampler::report(double) const {
   const std::size_t n = spline.path_segment_count();
   const double segment = table.segment_length(n < spline.segments().size() ? n : n - 1);
   const double overrun = result_.raw_end_overshoot * table.path_length();
-  SamplerReport r{0.0, table.path_length() / static_cast<double>(count() - 1), std::nullopt};
+  SamplerReport r{0.0, table.path_length() / static_cast<double>(count() - 1), table_warning(table)};
   if (overrun > segment) {
     char text[200];
     std::snprintf(text, sizeof text,
                   "the paper's method ran past P_n by %.3g %% of the path length (%.3g times the last segment) "
                   "before its end correction took the samples back; see paper.max_rel_spacing_error",
                   100.0 * result_.raw_end_overshoot, overrun / segment);
-    r.warning = text;
+    r.warning = r.warning ? *r.warning + "; and " + text : std::string(text);
   }
   return r;
 }
