@@ -21,6 +21,7 @@ add_executable(splinepace_tests
   measures_test.cpp
   paper_method_test.cpp
   placement_test.cpp
+  accuracy_test.cpp
   rules_test.cpp
   vec_test.cpp)
 target_link_libraries(splinepace_tests PRIVATE splinepace splinepace_job splinepace_io splinepace_expr GTest::gtest GTest::gmock GTest::gtest_main
