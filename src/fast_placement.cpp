@@ -287,11 +287,20 @@ std::size_t FastInverse<D>::piece_of(double s) const {
 }
 
 template <int D>
-void FastInverse<D>::place_in_piece(std::size_t p, const double* targets, std::size_t count, Sample<D>* out) const {
+kernels::FastPiece<D> FastInverse<D>::piece(std::size_t p) const {
   const CubicSpline<D>& spline = table_->spline();
-  const kernels::FastPiece<D> piece{&spline.segments()[segment_[p]], segment_[p], spline.knots()[segment_[p]], mid_[p],
-                                    inv_half_[p], range_[p][0], range_[p][1], coeff_[p].data()};
-  kernels::active().fast<D>()(piece, targets, count, out);
+  return {&spline.segments()[segment_[p]], segment_[p], spline.knots()[segment_[p]], mid_[p], inv_half_[p],
+          range_[p][0], range_[p][1], coeff_[p].data()};
+}
+
+template <int D>
+void FastInverse<D>::place_in_piece(std::size_t p, const double* targets, std::size_t count, Sample<D>* out) const {
+  kernels::active().fast<D>()(piece(p), targets, count, out);
+}
+
+template <int D>
+Sample<D> FastInverse<D>::place_one_in_piece(std::size_t p, double target) const {
+  return kernels::active().one<D>()(piece(p), target);
 }
 
 template <int D>
@@ -351,9 +360,7 @@ Sample<D> FastPlacer<D>::place(double target) {
   for (int steps = 0; steps < 4 && p + 1 < f.piece_count() && target >= f.piece_start(p + 1); ++steps) ++p;
   if (!(target >= f.piece_start(p) && target < f.piece_end(p))) p = f.piece_of(target);
   piece_ = p;
-  Sample<D> out;
-  f.place_in_piece(p, &target, 1, &out);
-  return out;
+  return f.place_one_in_piece(p, target);
 }
 
 template class FastInverse<2>;

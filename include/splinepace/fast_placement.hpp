@@ -39,6 +39,10 @@ inline constexpr std::size_t fast_inverse_terms = 13;
 
 template <int D>
 class FastPlacer;
+namespace kernels {
+template <int D>
+struct FastPiece;
+}
 
 template <int D>
 class FastInverse {
@@ -70,6 +74,8 @@ class FastInverse {
   /// Places `count` targets of piece p with the processor's kernel: place_sorted and FastPlacer
   /// share it, so that a batch and one target at a time give the same bits.
   void place_in_piece(std::size_t p, const double* targets, std::size_t count, Sample<D>* out) const;
+  Sample<D> place_one_in_piece(std::size_t p, double target) const;
+  kernels::FastPiece<D> piece(std::size_t p) const;  // what the kernels take of piece p
   /// Builds [t0, t1] of a segment (s0 = s(t0)), halving until the tolerance is met; returns
   /// the arc length at t1.
   double build_piece(std::size_t segment, double t0, double t1, double s0, int depth);

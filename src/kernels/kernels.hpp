@@ -30,6 +30,11 @@ using BlockKernel = void (*)(const ArcLengthTable<D>& table, const double* targe
 template <int D>
 using FastPieceKernel = void (*)(const FastPiece<D>& piece, const double* targets, std::size_t count, Sample<D>* out);
 
+/// The fast method's placement of one target in a piece: the same arithmetic as FastPieceKernel
+/// (so the same bits), without its block loop.
+template <int D>
+using FastOneKernel = Sample<D> (*)(const FastPiece<D>& piece, double target);
+
 /// The most targets a block kernel takes; a panel's run of targets is placed in pieces of at most
 /// max_panel_block.
 inline constexpr std::size_t max_block = 4096;
@@ -41,6 +46,8 @@ struct Table {
   BlockKernel<3> block3;
   FastPieceKernel<2> fast2;
   FastPieceKernel<3> fast3;
+  FastOneKernel<2> one2;
+  FastOneKernel<3> one3;
 
   template <int D>
   BlockKernel<D> block() const {
@@ -51,6 +58,11 @@ struct Table {
   FastPieceKernel<D> fast() const {
     if constexpr (D == 2) return fast2;
     else return fast3;
+  }
+  template <int D>
+  FastOneKernel<D> one() const {
+    if constexpr (D == 2) return one2;
+    else return one3;
   }
 };
 

@@ -356,18 +356,21 @@ void place_block(const ArcLengthTable<D>& tab, const double* targets, std::size_
 /// The parameters first, in blocks, in a loop that vectorizes (one polynomial per lane); then
 /// the samples.
 template <int D>
+inline __attribute__((always_inline)) double fast_param(const FastPiece<D>& piece, double target) {
+  const double* c = piece.coeff;
+  const double u = (target - piece.mid) * piece.inv_half;
+  double t = c[fast_inverse_terms - 1];
+  for (std::size_t i = fast_inverse_terms - 1; i-- > 0;) t = t * u + c[i];
+  return std::min(std::max(t, piece.lo), piece.hi);
+}
+
+template <int D>
 void fast_piece(const FastPiece<D>& piece, const double* targets, std::size_t count, Sample<D>* out) {
   constexpr std::size_t block = 64;
-  const double* c = piece.coeff;
   for (std::size_t first = 0; first < count; first += block) {
     const std::size_t n = std::min(block, count - first);
     alignas(64) std::array<double, block> param;
-    for (std::size_t j = 0; j < n; ++j) {
-      const double u = (targets[first + j] - piece.mid) * piece.inv_half;
-      double t = c[fast_inverse_terms - 1];
-      for (std::size_t i = fast_inverse_terms - 1; i-- > 0;) t = t * u + c[i];
-      param[j] = std::min(std::max(t, piece.lo), piece.hi);
-    }
+    for (std::size_t j = 0; j < n; ++j) param[j] = fast_param(piece, targets[first + j]);
     for (std::size_t j = 0; j < n; ++j) {
       const double t = param[j], target = targets[first + j];
       out[first + j] = {piece.segment_index, t, piece.knot + t, position(*piece.segment, t), target, target};
@@ -375,7 +378,13 @@ void fast_piece(const FastPiece<D>& piece, const double* targets, std::size_t co
   }
 }
 
+template <int D>
+Sample<D> fast_one(const FastPiece<D>& piece, double target) {
+  const double t = fast_param(piece, target);
+  return {piece.segment_index, t, piece.knot + t, position(*piece.segment, t), target, target};
+}
+
 }  // namespace
 
 const Table SPLINEPACE_KERNEL_TABLE{SPLINEPACE_KERNEL_NAME, &place_block<2>, &place_block<3>, &fast_piece<2>,
-                                    &fast_piece<3>};
+                                    &fast_piece<3>, &fast_one<2>, &fast_one<3>};
