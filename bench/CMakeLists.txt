@@ -13,3 +13,10 @@ target_link_libraries(splinepace_walk PRIVATE splinepace benchmark::benchmark sp
 add_executable(splinepace_boost_walk boost_walk.cpp)
 target_link_libraries(splinepace_boost_walk PRIVATE splinepace Boost::headers splinepace_warnings)
 target_compile_options(splinepace_boost_walk PRIVATE -O2 -march=native)
+# Every benchmark once, untimed: it runs, its counters are finite and its error counters within
+# the limits it states (smoke.py), so the baselines are exercised by every test run.
+if(SPLINEPACE_BUILD_TESTS)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME BenchSmoke COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke.py $<TARGET_FILE:splinepace_bench>)
+  set_tests_properties(BenchSmoke PROPERTIES TIMEOUT 600)
+endif()

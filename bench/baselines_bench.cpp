@@ -4,9 +4,11 @@
 //     then a march over the increasing targets: newton_raphson_iterate from the previous
 //     sample, each s(t) the previous arc length plus one 15-point rule over the short interval;
 //   - GSL: gsl_spline (natural cubic, x and y over the same chord-length knots), arc lengths by
-//     gsl_integration_qag (Gauss-Kronrod 21), and a march: Brent's method
-//     (gsl_root_fsolver_brent) from the previous sample to the segment end, each evaluation a
-//     qag integral over the short interval.
+//     gsl_integration_qag (Gauss-Kronrod 21), and a march: GSL's Newton solver
+//     (gsl_root_fdfsolver_newton) from a warm start, the previous sample plus the remaining arc
+//     length over the speed there (what a competent GSL user writes; BM_BaselineGsl), or Brent's
+//     method (gsl_root_fsolver_brent) bracketed by the previous sample and the segment end
+//     (BM_BaselineGslBrent), each evaluation a qag integral over the short interval.
 // Each reports ns per sample and its worst |s - L| over the ideal step L/(M-1), s measured by
 // splinepace's exact arc length at the sample's parameter (the curves are the same spline).
 #include <benchmark/benchmark.h>
@@ -43,11 +45,12 @@ void BM_BaselineBoost(benchmark::State& state) {
     benchmark::DoNotOptimize(tau.data());
   }
   bench::report_per_sample(state, count);
-  state.counters["step_error"] = bench::step_error(walk.table, tau, targets);
+  // gauss_kronrod's relative tolerance 1e-10, accumulated over the path's table (L / step = M - 1).
+  bench::report_step_error(state, walk.table, tau, targets, 1e-10 * static_cast<double>(count - 1));
 }
 BENCHMARK(BM_BaselineBoost)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
-// ---- GSL: gsl_spline + gsl_integration_qag + Brent ----------------------------------------
+// ---- GSL: gsl_spline + gsl_integration_qag + Newton or Brent ----------------------------------------
 
 struct GslComposite {
   std::vector<double> knots;
@@ -57,6 +60,8 @@ struct GslComposite {
       gsl_integration_workspace_alloc(64), gsl_integration_workspace_free};
   std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver{gsl_root_fsolver_alloc(gsl_root_fsolver_brent),
                                                                              gsl_root_fsolver_free};
+  std::unique_ptr<gsl_root_fdfsolver, decltype(&gsl_root_fdfsolver_free)> newton{
+      gsl_root_fdfsolver_alloc(gsl_root_fdfsolver_newton), gsl_root_fdfsolver_free};
   std::vector<double> cumulative;
   std::size_t seg = 0;  // the march: the previous sample
   double t_prev = 0.0, s_prev = 0.0;
@@ -87,15 +92,52 @@ struct GslComposite {
     gsl_integration_qag(&f, a, b, 1e-13, 1e-11, 64, GSL_INTEG_GAUSS21, work.get(), &result, &error);
     return result;
   }
-  /// Targets in increasing order: Brent on [previous sample, segment end], each evaluation
-  /// the previous arc length plus a qag integral over the short interval.
-  double tau_at(double target) {
+  /// Moves the march to the segment holding `target` when it has left the current one.
+  void enter_segment_of(double target) {
     if (target >= cumulative[seg + 1] || target < cumulative[seg]) {
       const auto it = std::upper_bound(cumulative.begin(), cumulative.end() - 1, target);
       seg = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, it - cumulative.begin() - 1));
       t_prev = knots[seg];
       s_prev = cumulative[seg];
     }
+  }
+  /// Targets in increasing order: GSL's Newton solver from t_prev + (target - s_prev) / speed,
+  /// f the previous arc length plus a qag integral over the short interval, f' the speed; stops
+  /// when a step moves t by less than 1e-12 (Brent's interval test below, as a step).
+  double tau_at_newton(double target) {
+    enter_segment_of(target);
+    if (target <= s_prev) return t_prev;
+    struct Ctx {
+      GslComposite* self;
+      double a, r;
+    } ctx{this, t_prev, target - s_prev};
+    gsl_function_fdf f{[](double t, void* p) {
+                         auto* c = static_cast<Ctx*>(p);
+                         return c->self->length(c->a, t) - c->r;
+                       },
+                       [](double t, void* p) { return static_cast<Ctx*>(p)->self->speed(t); },
+                       [](double t, void* p, double* value, double* slope) {
+                         auto* c = static_cast<Ctx*>(p);
+                         *value = c->self->length(c->a, t) - c->r;
+                         *slope = c->self->speed(t);
+                       },
+                       &ctx};
+    double t = std::min(t_prev + ctx.r / speed(t_prev), knots[seg + 1]);
+    gsl_root_fdfsolver_set(newton.get(), &f, t);
+    for (int iteration = 0; iteration < 100; ++iteration) {
+      const double before = t;
+      gsl_root_fdfsolver_iterate(newton.get());
+      t = gsl_root_fdfsolver_root(newton.get());
+      if (gsl_root_test_delta(t, before, 1e-12, 0) == GSL_SUCCESS) break;
+    }
+    s_prev += length(t_prev, t);
+    t_prev = t;
+    return t;
+  }
+  /// Targets in increasing order: Brent on [previous sample, segment end], each evaluation
+  /// the previous arc length plus a qag integral over the short interval.
+  double tau_at_brent(double target) {
+    enter_segment_of(target);
     const double b = knots[seg + 1];
     if (target <= s_prev) return t_prev;
     struct Ctx {
@@ -122,7 +164,8 @@ struct GslComposite {
   }
 };
 
-void BM_BaselineGsl(benchmark::State& state) {
+template <double (GslComposite::*tau_at)(double)>
+void gsl_baseline(benchmark::State& state) {
   gsl_set_error_handler_off();
   const auto pts = bench::random_walk(kPoints);
   const bench::Walk walk(kPoints);  // the same points
@@ -131,13 +174,17 @@ void BM_BaselineGsl(benchmark::State& state) {
   std::vector<double> tau(count);
   for (auto _ : state) {
     GslComposite gsl_way(pts);
-    for (std::size_t k = 0; k < count; ++k) tau[k] = gsl_way.tau_at(targets[k]);
+    for (std::size_t k = 0; k < count; ++k) tau[k] = (gsl_way.*tau_at)(targets[k]);
     benchmark::DoNotOptimize(tau.data());
   }
   bench::report_per_sample(state, count);
-  state.counters["step_error"] = bench::step_error(walk.table, tau, targets);
+  // qag's relative tolerance 1e-11, accumulated over the path (L / step = M - 1), and the root's 1e-12.
+  bench::report_step_error(state, walk.table, tau, targets, 1e-11 * static_cast<double>(count - 1) + 1e-10);
 }
+void BM_BaselineGsl(benchmark::State& state) { gsl_baseline<&GslComposite::tau_at_newton>(state); }
+void BM_BaselineGslBrent(benchmark::State& state) { gsl_baseline<&GslComposite::tau_at_brent>(state); }
 BENCHMARK(BM_BaselineGsl)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BaselineGslBrent)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 // ---- splinepace on the same terms: fit, table and placement inside the loop ---------------
 
@@ -156,7 +203,7 @@ void BM_SplinepaceWholeJob(benchmark::State& state) {
   const bench::Walk walk(kPoints);
   for (std::size_t k = 0; k < count; ++k) tau[k] = out[k].tau;
   bench::report_per_sample(state, count);
-  state.counters["step_error"] = bench::step_error(walk.table, tau, targets);
+  bench::report_step_error(state, walk.table, tau, targets, bench::exact_step_error_limit);
 }
 BENCHMARK(BM_SplinepaceWholeJob)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 

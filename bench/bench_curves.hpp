@@ -55,6 +55,18 @@ inline double step_error(const splinepace::ArcLengthTable<2>& table, const std::
   return worst;
 }
 
+/// The exact method's stated accuracy as a fraction of the step (README: within 4 ulps of L, which
+/// at the benchmarks' M = 10^6 is below 1e-9 of a step).
+inline constexpr double exact_step_error_limit = 1e-9;
+
+/// Reports step_error (above) and step_error_limit, the accuracy the method states for itself:
+/// the benchmark smoke test (scripts/bench-smoke) checks the one against the other.
+inline void report_step_error(benchmark::State& state, const splinepace::ArcLengthTable<2>& table,
+                              const std::vector<double>& tau, const std::vector<double>& targets, double limit) {
+  state.counters["step_error"] = step_error(table, tau, targets);
+  state.counters["step_error_limit"] = limit;
+}
+
 /// Reports `count` samples per iteration: items per second and ns per sample.
 inline void report_per_sample(benchmark::State& state, std::size_t count) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(count));

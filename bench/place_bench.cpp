@@ -44,7 +44,7 @@ static void BM_PlaceUniformExactSorted(benchmark::State& state) {
   bench::report_per_sample(state, count);
   std::vector<double> tau(count);
   for (std::size_t k = 0; k < count; ++k) tau[k] = out[k].tau;
-  state.counters["step_error"] = bench::step_error(table, tau, targets);
+  bench::report_step_error(state, table, tau, targets, bench::exact_step_error_limit);
   state.SetComplexityN(static_cast<int64_t>(count));
 }
 BENCHMARK(BM_PlaceUniformExactSorted)
@@ -105,8 +105,9 @@ static void BM_PlaceUniformFastBatch(benchmark::State& state) {
   bench::report_per_sample(state, count);
   std::vector<double> tau(count);
   for (std::size_t k = 0; k < count; ++k) tau[k] = out[k].tau;
-  state.counters["step_error"] = bench::step_error(table, tau, targets);  // measured, not the bound
-  state.counters["bound_over_step"] = inverse.error_bound() / (length / static_cast<double>(count - 1));
+  const double bound_over_step = inverse.error_bound() / (length / static_cast<double>(count - 1));
+  bench::report_step_error(state, table, tau, targets, bound_over_step);  // measured, against the bound
+  state.counters["bound_over_step"] = bound_over_step;
   state.counters["pieces"] = static_cast<double>(inverse.piece_count());
 }
 BENCHMARK(BM_PlaceUniformFastBatch)->Args({10000, 1000000})->Unit(benchmark::kMillisecond);
