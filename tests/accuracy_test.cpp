@@ -92,7 +92,7 @@ TEST(Accuracy, ExactBatchIsWithinFourUlpsOfLAtTheBenchmarksScale) {
   RecordProperty("worst_ulps_of_L", test::sci(worst / test::ulp(L)));
 }
 
-// README: the fast method puts every sample within its error_bound of the target. Dense
+// README: the fast method puts every sample within its estimated error bound (error_bound()) of the target. Dense
 // placements (2 * 10^5 samples each) on random curves at random tolerances, every sample
 // checked against the reference; the curves' seeds come from a generator, not a list.
 TEST(Accuracy, FastBoundHoldsAtEverySampleOfDensePlacements) {

@@ -645,7 +645,7 @@ TEST_F(Cli, FastMethodStaysWithinItsBound) {
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     const double L = j["summary"]["length"].get<double>(), step = L / 2000;
-    const double bound = j["summary"]["fast"]["error_bound"].get<double>();
+    const double bound = j["summary"]["fast"]["estimated_error_bound"].get<double>();
     EXPECT_LE(bound, std::stod(tol) * step);
     // s is the exact arc length of each placed sample, L its target.
     for (const auto& s : j["samples"]) EXPECT_LE(std::fabs(s["s"].get<double>() - s["L"].get<double>()), bound + 1e-12 * L);

@@ -268,8 +268,8 @@ void WalkSampler<D>::summarize(nlohmann::json& j, double measured) const {
   if (fast_)
     j["fast"] = {{"tolerance_rel_step", spec_.method.tolerance},
                  {"verified", verify_},
-                 {"error_bound", inverse_->error_bound()},
-                 {"error_bound_rel_step", inverse_->error_bound() / step_},
+                 {"estimated_error_bound", inverse_->error_bound()},
+                 {"estimated_error_bound_rel_step", inverse_->error_bound() / step_},
                  {"pieces", inverse_->piece_count()},
                  {"build_ms", fast_build_ms_}};
   j["count"] = count();

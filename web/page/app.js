@@ -278,7 +278,7 @@
     const s = state.run.summary;
     const parts = [`${s.count} samples`, `length ${fmt(s.length)}`, `method ${s.method}`];
     if (s.max_rel_step_error !== undefined) parts.push(`max |s − L| / step ${fmt(s.max_rel_step_error)}`);
-    if (s.fast) parts.push(`estimated bound ${fmt(s.fast.error_bound_rel_step)} of a step`);
+    if (s.fast) parts.push(`estimated bound ${fmt(s.fast.estimated_error_bound_rel_step)} of a step`);
     if (s.paper) parts.push(`spacing error max ${fmt(s.paper.max_rel_spacing_error)}, RMS ${fmt(s.paper.rms_rel_spacing_error)} of a step`);
     if (s.time) parts.push(`${fmt(s.time.duration)} s at ${fmt(s.time.fps)} fps`);
     out.textContent = parts.join(' · ');
