@@ -7,6 +7,7 @@
 #include "splinepace/easing.hpp"
 #include "splinepace/error.hpp"
 #include "splinepace/fast_placement.hpp"
+#include "splinepace/frames.hpp"
 #include "splinepace/implicit.hpp"
 #include "splinepace/interpolants.hpp"
 #include "splinepace/large_allocator.hpp"
