@@ -22,6 +22,8 @@ add_executable(splinepace_tests
   paper_method_test.cpp
   placement_test.cpp
   accuracy_test.cpp
+  frames_test.cpp
+  frames_job_test.cpp
   rules_test.cpp
   vec_test.cpp)
 target_link_libraries(splinepace_tests PRIVATE splinepace splinepace_job splinepace_io splinepace_expr GTest::gtest GTest::gmock GTest::gtest_main

@@ -8,9 +8,9 @@
 namespace splinepace::job {
 namespace {
 
-constexpr std::array<std::string_view, column_count> kNames{"k",   "segment", "t",  "tau", "x",  "y",
-                                                            "z",   "s",       "L",  "lap", "time", "speed",
-                                                            "accel", "vx",    "vy", "vz",  "path"};
+constexpr std::array<std::string_view, column_count> kNames{
+    "k",  "segment", "t",  "tau", "x",  "y",  "z",  "s",  "L",  "lap", "time", "speed", "accel", "vx",
+    "vy", "vz",      "qw", "qx",  "qy", "qz", "tx", "ty", "tz", "ux",  "uy",   "uz",    "heading", "path"};
 // The names --columns takes (path is not one: many paths always have it).
 constexpr std::size_t kNameable = column_count - 1;
 
@@ -28,6 +28,11 @@ std::vector<Column> ColumnSet::all() const {
     const bool timed = c == Column::time || c == Column::speed || c == Column::accel || c == Column::vx ||
                        c == Column::vy || c == Column::vz;
     if ((third && dimension != 3) || (c == Column::lap && !lap) || (timed && !kinematics)) continue;
+    const bool quaternion = c == Column::qw || c == Column::qx || c == Column::qy || c == Column::qz;
+    const bool vector = c >= Column::tx && c <= Column::uz;
+    if ((quaternion && !(frames && dimension == 3)) || (vector && !(frame_vectors && dimension == 3)) ||
+        (c == Column::heading && !(frames && dimension == 2)))
+      continue;
     out.push_back(c);
   }
   return out;
@@ -48,12 +53,18 @@ std::vector<Column> parse_columns(std::string_view list, const ColumnSet& availa
     const auto it = std::find(kNames.begin(), kNames.begin() + kNameable, name);
     if (it == kNames.begin() + kNameable)
       usage_error("--columns: unknown column '" + std::string(name) +
-                  "'; the columns are k, segment, t, tau, x, y, z, s, L, lap, time, speed, accel, vx, vy, vz");
+                  "'; the columns are k, segment, t, tau, x, y, z, s, L, lap, time, speed, accel, vx, vy, vz, "
+                  "qw, qx, qy, qz, tx, ty, tz, ux, uy, uz, heading");
     const Column c = static_cast<Column>(it - kNames.begin());
     if (!available.has(c)) {
-      const std::string why = c == Column::z || c == Column::vz ? "the input is 2D"
-                              : c == Column::lap                ? "there is no --laps"
-                                                                : "there is no time axis (--fps or --duration)";
+      const bool quaternion = c >= Column::qw && c <= Column::qz, vector = c >= Column::tx && c <= Column::uz;
+      const std::string why =
+          c == Column::z || c == Column::vz ? "the input is 2D"
+          : c == Column::lap                ? "there is no --laps"
+          : quaternion                      ? (available.frames ? "the input is 2D (its frame is the heading)" : "there is no --frame")
+          : vector ? (available.dimension != 3 ? "the input is 2D" : "there is no --frame-vectors")
+          : c == Column::heading ? (available.frames ? "the input is 3D (its frames are qw, qx, qy, qz)" : "there is no --frame")
+                                 : "there is no time axis (--fps or --duration)";
       usage_error("--columns: this run has no column '" + std::string(name) + "' (" + why + ")");
     }
     if (std::find(out.begin(), out.end(), c) != out.end())

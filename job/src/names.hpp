@@ -30,6 +30,7 @@ inline constexpr Choices<EndCondition, 4> ends{{{"natural", EndCondition::natura
                                                 {"not-a-knot", EndCondition::not_a_knot}}};
 inline constexpr Choices<ExtraPoint, 3> extras{
     {{"none", ExtraPoint::none}, {"last", ExtraPoint::last}, {"reflect", ExtraPoint::reflect}}};
+inline constexpr Choices<ClosedTwist, 2> closed_twists{{{"distribute", ClosedTwist::distribute}, {"keep", ClosedTwist::keep}}};
 inline constexpr Choices<OnError, 2> on_errors{{{"stop", OnError::stop}, {"skip", OnError::skip}}};
 inline constexpr Choices<Method, 3> methods{{{"exact", Method::exact}, {"paper", Method::paper}, {"fast", Method::fast}}};
 inline constexpr Choices<LengthAxis, 2> lengths{{{"poly", LengthAxis::polyline}, {"exact", LengthAxis::exact}}};

@@ -223,6 +223,84 @@ void refuse_what_does_not_apply(const Given& g, const SampleSpec& spec, bool man
                 "kochanek-bartels");
 }
 
+/// X,Y,Z as a vector of three finite numbers, not all zero.
+Vec3 vector_of(const std::string& option, const std::string& text) {
+  Vec3 v{};
+  std::size_t start = 0, c = 0;
+  for (; c < 3; ++c) {
+    const std::size_t comma = text.find(',', start);
+    v[c] = parse_number(option, text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (c != 2 || text.find(',', start) != std::string::npos) usage_error(option + " " + quote(text) + ": give X,Y,Z");
+  if (!(norm(v) > 0.0)) usage_error(option + " " + quote(text) + ": the vector has zero length");
+  return v;
+}
+
+/// --axes A:forward,B:up[,C:side]: signed axes (x, -z, ...); side, if given, must be forward x up.
+void axes_of(const std::string& text, FrameSpec& f) {
+  const std::string option = "--axes " + quote(text);
+  std::optional<Vec3> forward, up, side;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::size_t colon = item.find(':');
+    std::string axis = item.substr(0, colon), role = colon == std::string::npos ? "" : item.substr(colon + 1);
+    double sign = 1.0;
+    if (!axis.empty() && (axis[0] == '-' || axis[0] == '+')) sign = axis[0] == '-' ? -1.0 : 1.0, axis.erase(0, 1);
+    if (axis != "x" && axis != "y" && axis != "z")
+      usage_error(option + ": " + quote(item) + " is not AXIS:ROLE with AXIS one of x, y, z, -x, -y, -z");
+    Vec3 v{};
+    v[static_cast<std::size_t>(axis[0] - 'x')] = sign;
+    std::optional<Vec3>* slot = role == "forward" ? &forward : role == "up" ? &up : role == "side" ? &side : nullptr;
+    if (!slot) usage_error(option + ": " + quote(item) + ": the roles are forward, up and side");
+    if (*slot) usage_error(option + ": " + role + " is named twice");
+    *slot = v;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (!forward || !up) usage_error(option + ": name the forward and the up axis (x:forward,z:up)");
+  if (std::fabs(dot(*forward, *up)) > 0.0) usage_error(option + ": forward and up name the same axis");
+  if (side && norm(*side - cross(*forward, *up)) > 0.0)
+    usage_error(option + ": that side makes a left-handed frame (side must be forward x up)");
+  f.forward_axis = *forward;
+  f.up_axis = *up;
+}
+
+FrameSpec frame_of(const Given& g) {
+  FrameSpec f;
+  const std::string* frame = find(g, "frame");
+  if (frame) {
+    if (*frame == "rmf") f.mode = FrameMode::rmf;
+    else if (*frame == "frenet") f.mode = FrameMode::frenet;
+    else if (frame->rfind("up:", 0) == 0) f.mode = FrameMode::up, f.up = vector_of("--frame", frame->substr(3));
+    else usage_error("--frame " + quote(*frame) + " is not one of rmf, frenet, up:X,Y,Z");
+  }
+  for (const char* o : {"up", "closed-twist", "roll-expr", "axes", "frame-vectors"})
+    if (find(g, o) && !frame) usage_error(std::string("--") + o + " is for frames: it needs --frame");
+  if (const std::string* v = find(g, "up")) {
+    if (f.mode != FrameMode::rmf)
+      usage_error("--up is the rotation-minimizing frame's first up: it needs --frame rmf (--frame up:X,Y,Z gives "
+                  "its own)");
+    f.up = vector_of("--up", *v);
+  }
+  if (find(g, "closed-twist") && f.mode != FrameMode::rmf)
+    usage_error("--closed-twist corrects the rotation-minimizing frame's seam: it needs --frame rmf");
+  f.closed_twist = choose(g, "closed-twist", names::closed_twists, ClosedTwist::distribute);
+  if (const std::string* v = find(g, "roll-expr")) {
+    if (v->empty()) usage_error("--roll-expr needs an expression");
+    f.roll_expr = *v;
+  }
+  if (const std::string* v = find(g, "axes")) axes_of(*v, f);
+  if (const std::string* v = find(g, "frame-vectors")) {
+    if (*v != "true" && *v != "false") usage_error("--frame-vectors takes no value");
+    f.vectors = *v == "true";
+  }
+  return f;
+}
+
 MethodSpec method_of(const Given& g) {
   MethodSpec m;
   m.method = choose(g, "method", names::methods, Method::exact);
@@ -307,9 +385,21 @@ const std::vector<OptionInfo>& sample_options() {
         {"duration", "D", group_time, "duration D in seconds (adds time, speed, accel, vx, vy[, vz])"},
         {"fps", "F", group_time, "frames per second F (M = round(D F) + 1 with --duration)"},
         {"laps", "N", group_time, "closed paths: run the rule over N times the loop (adds a lap column)"},
+        {"frame", "NAME", group_frames,
+         "orientation along the path: rmf (rotation-minimizing), frenet, or up:X,Y,Z (that up vector projected); "
+         "3D adds qw, qx, qy, qz, 2D the heading"},
+        {"up", "X,Y,Z", group_frames, "rmf: the first frame's up (default 0,0,1), projected onto the normal plane"},
+        {"closed-twist", "NAME", group_frames,
+         "closed paths, rmf: distribute (default: the seam's correction spread in arc length) or keep"},
+        {"roll-expr", "EXPR", group_frames,
+         "a roll about the tangent in degrees, an expression of s, S, K, kappa, x, y, z (as --speed-expr)"},
+        {"axes", "LIST", group_frames,
+         "the local axes the quaternion takes to the frame: x:forward,z:up (default); z:forward,y:up (Unity), "
+         "-z:forward,y:up (Godot)"},
+        {"frame-vectors", "", group_frames, "adds tx, ty, tz, ux, uy, uz: the tangent and the up"},
         {"columns", "LIST", group_output,
          "the output's columns, comma-separated (default: all the run has): k, segment, t, tau, x, y, z, s, L, lap, "
-         "time, speed, accel, vx, vy, vz"},
+         "time, speed, accel, vx, vy, vz, qw, qx, qy, qz, tx, ty, tz, ux, uy, uz, heading"},
         {"on-error", "NAME", group_output,
          "many paths: stop (default: the error names the path) or skip (such paths are left out and listed in the "
          "summary)"},
@@ -370,6 +460,9 @@ SampleSpec parse_sample_options(const OptionList& options, const OptionInputs& i
     spec.input.group_by = *v;
   }
   spec.on_error = choose(g, "on-error", names::on_errors, OnError::stop);
+  spec.frame = frame_of(g);
+  if (spec.frame.mode && spec.method.method == Method::paper)
+    usage_error("--frame needs --method exact or fast (the paper's method gives positions only)");
   refuse_what_does_not_apply(g, spec, inputs.many_paths);
   validate(spec);
   return spec;

@@ -90,6 +90,18 @@ void ChunkColumns::set(std::size_t i, std::size_t k, const Sample<D>& s, const E
   put(Column::vx, x.velocity[0]);
   put(Column::vy, x.velocity[1]);
   if constexpr (D == 3) put(Column::vz, x.velocity[2]);
+  if constexpr (D == 3) {
+    put(Column::qw, x.q.w);
+    put(Column::qx, x.q.x);
+    put(Column::qy, x.q.y);
+    put(Column::qz, x.q.z);
+    for (std::size_t c = 0; c < 3; ++c) {
+      put(static_cast<Column>(static_cast<std::size_t>(Column::tx) + c), x.frame_tangent[c]);
+      put(static_cast<Column>(static_cast<std::size_t>(Column::ux) + c), x.frame_up[c]);
+    }
+  } else {
+    put(Column::heading, x.heading);
+  }
   put(Column::path, static_cast<double>(path));
   if (!finite)
     for (std::size_t c = 0; c < column_count; ++c)
@@ -138,6 +150,51 @@ WalkSampler<D>::WalkSampler(const SampleSpec& spec, const Plan& plan, const Timi
     const auto tb = Clock::now();
     inverse_.emplace(f.table, spec.method.tolerance * step_);
     fast_build_ms_ = ms_since(tb);
+  }
+  const FrameSpec& frame = spec.frame;
+  if (!frame.mode) return;
+  const auto tf = Clock::now();
+  if constexpr (D == 2) {
+    const char* three_d = frame.vectors                      ? "--frame-vectors"
+                          : !frame.roll_expr.empty()          ? "--roll-expr"
+                          : frame.up && frame.mode == FrameMode::rmf ? "--up"
+                          : spec.frame.forward_axis != Vec3{{1.0, 0.0, 0.0}} || spec.frame.up_axis != Vec3{{0.0, 0.0, 1.0}}
+                              ? "--axes"
+                              : nullptr;
+    if (three_d) usage_error(std::string(three_d) + " is for 3D paths; a 2D path's frame is its heading");
+    heading_.emplace(f.spline);
+  } else {
+    frames_.emplace(f.table, FrameOptions{*frame.mode, frame.up, frame.closed_twist});
+    if (!frame.roll_expr.empty()) {  // a bad expression fails before any output
+      Scratch<D> check;
+      Extras<D> x;
+      add_frame(check, Sample<D>{0, 0.0, 0.0, f.spline.points()[0], 0.0, 0.0}, 0.0, x);
+    }
+  }
+  frames_ms_ = ms_since(tf);
+}
+
+template <int D>
+void WalkSampler<D>::add_frame(Scratch<D>& sc, const Sample<D>& s, double within, Extras<D>& x) const {
+  const SegmentParam at{s.segment, s.t};
+  if constexpr (D == 2) {
+    x.heading = heading_->at(at);
+  } else {
+    double roll = 0.0;
+    if (!spec_.frame.roll_expr.empty()) {
+      if (!sc.roll) sc.roll.emplace(spec_.frame.roll_expr);
+      const double degrees = (*sc.roll)(path_point(f_.table, at));
+      if (!std::isfinite(degrees))
+        throw Error(ErrorCode::bad_rule_input, "--roll-expr is not finite at arc length " + std::to_string(within));
+      roll = degrees * (3.14159265358979323846 / 180.0);
+    }
+    const FrameSpec& frame = spec_.frame;
+    x.q = frames_->quaternion_at(at, within, frame.forward_axis, frame.up_axis, roll);
+    if (frame.vectors) {
+      const Frame f = frames_->at(at, within, roll);
+      x.frame_tangent = f.tangent;
+      x.frame_up = f.up;
+    }
   }
 }
 
@@ -233,7 +290,9 @@ double WalkSampler<D>::fill(Scratch<D>& sc, std::size_t first, std::size_t n, Ch
   if (columns)
     for (std::size_t j = 0; j < n; ++j) {
       Extras<D> x;
-      add_extras(first + j + 1, closed_ ? sc.at[j] : Placement{out[j].target, out[j].target, 1}, out[j], x);
+      const Placement p = closed_ ? sc.at[j] : Placement{out[j].target, out[j].target, 1};
+      if (spec_.frame.mode) add_frame(sc, out[j], p.within, x);
+      add_extras(first + j + 1, p, out[j], x);
       columns->set(offset + j, first + j + 1, out[j], x, path);
     }
   return worst;
@@ -280,6 +339,34 @@ void WalkSampler<D>::summarize(nlohmann::json& j, double measured) const {
   j["max_abs_s_error"] = r.max_abs_s_error;
   j["max_rel_step_error"] = r.max_abs_s_error / step_;
   if (r.warning) j["warnings"] = {*r.warning};
+  if (const FrameSpec& frame = spec_.frame; frame.mode) {
+    const auto axis = [](const Vec3& v) {
+      std::string name = v[0] + v[1] + v[2] < 0.0 ? "-" : "";
+      return name + (v[0] != 0.0 ? "x" : v[1] != 0.0 ? "y" : "z");
+    };
+    nlohmann::json fj{{"mode", *frame.mode == FrameMode::rmf ? "rmf" : *frame.mode == FrameMode::frenet ? "frenet" : "up"},
+                      {"build_ms", frames_ms_}};
+    if (frames_) {
+      const FrameReport& rep = frames_->report();
+      if (frame.up) fj["up"] = {(*frame.up)[0], (*frame.up)[1], (*frame.up)[2]};
+      fj["axes"] = axis(frame.forward_axis) + ":forward," + axis(frame.up_axis) + ":up";
+      fj["grid_steps"] = rep.grid_steps;
+      fj["estimated_error_rad"] = rep.estimated_error;
+      if (rep.seam_angle) {
+        fj["seam_angle_deg"] = *rep.seam_angle * (180.0 / 3.14159265358979323846);
+        fj["closed_twist"] = names::name_of(names::closed_twists, frame.closed_twist);
+      }
+      if (*frame.mode == FrameMode::up) fj["up_transport_stretches"] = rep.up_transport_stretches;
+      if (*frame.mode == FrameMode::frenet) {
+        fj["frenet_undefined_stretches"] = rep.frenet_undefined_stretches;
+        fj["frenet_flips"] = rep.frenet_flips;
+      }
+      if (!frame.roll_expr.empty()) fj["roll_expr"] = frame.roll_expr;
+    } else {
+      fj["columns"] = "heading";
+    }
+    j["frame"] = fj;
+  }
 }
 
 // ---- the paper's method ----------------------------------------------------------------------

@@ -28,6 +28,9 @@ struct Extras {
   long long lap = 1;
   double time = 0, speed = 0, accel = 0;
   Vec<D> velocity{};
+  Quaternion q{1.0, 0.0, 0.0, 0.0};  // 3D frames
+  Vec3 frame_tangent{}, frame_up{};
+  double heading = 0;  // 2D frames
 };
 
 /// Column arrays that workers fill at disjoint rows.
@@ -55,6 +58,7 @@ struct Scratch {
   LargeVector<Placement> at;
   LargeVector<double> targets;
   LargeVector<Sample<D>> samples;
+  std::optional<expr::SpeedExpression> roll;  // --roll-expr, this worker's own (it is not thread-safe)
   void reserve(std::size_t n);
 };
 
@@ -76,7 +80,9 @@ class WalkSampler {
   WalkSampler(const SampleSpec& spec, const Plan& plan, const Timing& timing, const Fitted<D>& f);
 
   std::size_t count() const { return timing_.count; }
-  ColumnSet columns() const { return {D, laps_ > 1, timing_.duration.has_value()}; }
+  ColumnSet columns() const {
+    return {D, laps_ > 1, timing_.duration.has_value(), false, spec_.frame.mode.has_value(), spec_.frame.vectors};
+  }
   /// Samples [first, first + n) (0-based, at most placement_block, starting at a multiple of it)
   /// into rows [offset, offset + n) of `columns` (if any) as samples of path `path`; returns their
   /// largest measured |s - L| (0 for the fast method's unverified samples).
@@ -90,6 +96,8 @@ class WalkSampler {
  private:
   double fraction(std::size_t k) const;
   void add_extras(std::size_t k, const Placement& p, Sample<D>& s, Extras<D>& x) const;
+  /// The frame's columns of a sample at arc length `within` of one lap.
+  void add_frame(Scratch<D>& sc, const Sample<D>& s, double within, Extras<D>& x) const;
 
   const SampleSpec& spec_;
   const Timing timing_;
@@ -99,7 +107,9 @@ class WalkSampler {
   const bool stream_, fast_, verify_, closed_;
   Motion motion_;
   std::optional<FastInverse<D>> inverse_;
-  double rule_ms_ = 0.0, fast_build_ms_ = 0.0;
+  std::optional<FrameField> frames_;     // 3D with --frame
+  std::optional<HeadingField> heading_;  // 2D with --frame
+  double rule_ms_ = 0.0, fast_build_ms_ = 0.0, frames_ms_ = 0.0;
 };
 
 /// The paper's method: the whole walk when made (it is sequential and needs the end

@@ -94,6 +94,13 @@ def sample(
     duration: Optional[Number] = None,
     fps: Optional[Number] = None,
     laps: Optional[Union[int, str]] = None,
+    # frames
+    frame: Optional[str] = None,
+    up: Optional[Union[str, Sequence[float]]] = None,
+    closed_twist: Optional[str] = None,
+    roll_expr: Optional[str] = None,
+    axes: Optional[str] = None,
+    frame_vectors: Optional[bool] = None,
     # method
     method: Optional[str] = None,
     tolerance: Optional[Number] = None,

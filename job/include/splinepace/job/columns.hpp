@@ -1,8 +1,10 @@
 // The columns of a run's samples, named as in the CSV header: k (1..M), segment (1-based),
 // t (local parameter), tau (global parameter), x, y[, z], s (exact arc length from P_1, or the
 // distance travelled with laps), L (the target); with laps, lap; with a time axis, time, speed
-// (ds/dt), accel (d2s/dt2) and the velocity vx, vy[, vz] (speed times the unit tangent). A run
-// over many paths (run_many) adds path, the path's index among them, first.
+// (ds/dt), accel (d2s/dt2) and the velocity vx, vy[, vz] (speed times the unit tangent); with
+// frames, in 3D the quaternion qw, qx, qy, qz (and with frame vectors the tangent tx, ty, tz and
+// the up ux, uy, uz), in 2D the heading. A run over many paths (run_many) adds path, the path's
+// index among them, first.
 #pragma once
 
 #include <cstddef>
@@ -13,9 +15,12 @@
 
 namespace splinepace::job {
 
-enum class Column : unsigned char { k, segment, t, tau, x, y, z, s, L, lap, time, speed, accel, vx, vy, vz, path };
+enum class Column : unsigned char {
+  k, segment, t, tau, x, y, z, s, L, lap, time, speed, accel, vx, vy, vz,
+  qw, qx, qy, qz, tx, ty, tz, ux, uy, uz, heading, path
+};
 
-inline constexpr std::size_t column_count = 17;
+inline constexpr std::size_t column_count = 28;
 
 /// The CSV header name of a column.
 std::string_view column_name(Column c);
@@ -31,6 +36,8 @@ struct ColumnSet {
   bool lap = false;
   bool kinematics = false;
   bool paths = false;
+  bool frames = false;
+  bool frame_vectors = false;
 
   /// Every column of such a run, in the CSV's order (path first).
   std::vector<Column> all() const;

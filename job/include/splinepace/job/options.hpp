@@ -33,6 +33,7 @@ inline constexpr const char* group_curve = "Curves";
 inline constexpr const char* group_rule = "Rules";
 inline constexpr const char* group_method = "Methods";
 inline constexpr const char* group_time = "Time";
+inline constexpr const char* group_frames = "Frames";
 inline constexpr const char* group_output = "Output";
 inline constexpr const char* group_paper = "The paper's method";
 

@@ -14,6 +14,7 @@
 
 #include "splinepace/cubic_spline.hpp"
 #include "splinepace/curvature_rule.hpp"
+#include "splinepace/frames.hpp"
 #include "splinepace/input_data.hpp"
 #include "splinepace/job/columns.hpp"
 #include "splinepace/paper_method.hpp"
@@ -102,6 +103,17 @@ struct MethodSpec {
   PaperOptions paper;       ///< paper; its m1 is also the curvature rule's polyline axis
 };
 
+/// Orientation along the path: in 3D a frame per sample (its quaternion, and with `vectors` its
+/// tangent and up), in 2D the heading. No mode: no frames.
+struct FrameSpec {
+  std::optional<FrameMode> mode;
+  std::optional<Vec3> up;  ///< rmf: the first frame's up (--up); up: the up vector (--frame up:X,Y,Z)
+  ClosedTwist closed_twist = ClosedTwist::distribute;
+  Vec3 forward_axis{{1.0, 0.0, 0.0}}, up_axis{{0.0, 0.0, 1.0}};  ///< --axes: the local axes
+  bool vectors = false;   ///< --frame-vectors: tx, ty, tz, ux, uy, uz
+  std::string roll_expr;  ///< --roll-expr: a bank about the tangent, degrees (the speed rule's variables)
+};
+
 /// What a run over many paths does with a path that fails: stop the run (its error names the
 /// path), or leave the path out (listed in the summary).
 enum class OnError { stop, skip };
@@ -120,6 +132,7 @@ struct SampleSpec {
   std::optional<double> duration, fps;  ///< the time axis (seconds, frames per second)
   std::size_t laps = 1;                 ///< closed paths: the rule runs over laps times the loop
   unsigned threads = 0;                 ///< workers (0: one per core); the samples do not depend on it
+  FrameSpec frame;                      ///< orientation along the path
   std::string columns;                  ///< output columns, comma-separated (empty: all the run has)
   OnError on_error = OnError::stop;     ///< many paths (run_many): a path that fails
 };
