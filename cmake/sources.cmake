@@ -17,5 +17,5 @@ set(SPLINEPACE_IO_SOURCES
   io/src/svg_path.cpp io/src/svg_plot.cpp io/src/text.cpp)
 # The command without main(): tools/cli/run.hpp runs one command line.
 set(SPLINEPACE_CLI_SOURCES
-  tools/cli/run.cpp tools/cli/commands.cpp tools/cli/common.cpp tools/cli/sample.cpp tools/cli/plots.cpp
+  tools/cli/run.cpp tools/cli/commands.cpp tools/cli/common.cpp tools/cli/sample.cpp tools/cli/plots.cpp tools/cli/frames_plot.cpp
   tools/cli/figures.cpp)

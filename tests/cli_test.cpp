@@ -632,10 +632,25 @@ TEST_F(Cli, FigureSvgsParseHoldTheirMarkersAndRender) {
         << f;
     EXPECT_GT(std::filesystem::file_size(png), 5 * blank) << f;
   }
-  expect_one_line_error(run({"sample", "--in", "-", "--count", "3", "--svg", path("x.svg")}, "0,0,0\n1,1,1\n2,0,1\n"), 2,
-                        "planar curves only");
   expect_one_line_error(run({"sample", "--in", figure8(), "--count", "200000", "--svg", path("x.svg")}), 2,
                         "at most 100000 samples");
+  // A 3D run with frames: the orthographic view with the samples and the frames' axes (three
+  // lines at each of 24 evenly spaced samples and the last), and the animation's script.
+  std::string helix;
+  for (int k = 0; k <= 64; ++k)
+    helix += std::to_string(std::cos(k * 0.3)) + "," + std::to_string(std::sin(k * 0.3)) + "," + std::to_string(0.1 * k) + "\n";
+  const std::string in3 = write("helix.csv", helix);
+  ASSERT_EQ(run({"sample", "--in", in3, "--count", "240", "--frame", "rmf", "--svg", path("h.svg"), "--animate",
+                 path("h_anim.svg"), "--summary-only"})
+                .status,
+            0);
+  for (const char* f : {"h.svg", "h_anim.svg"})
+    EXPECT_EQ(std::system((shell_quote(xmllint) + " --noout " + shell_quote(path(f))).c_str()), 0) << f;
+  EXPECT_EQ(count(path("h.svg"), "sample"), 240);
+  EXPECT_EQ(count(path("h.svg"), "axis"), 3 * (24 + 1));
+  EXPECT_NE(slurp(path("h_anim.svg")).find("<script>"), std::string::npos);
+  ASSERT_EQ(std::system((shell_quote(rsvg) + " " + shell_quote(path("h.svg")) + " -o " + shell_quote(path("h.png"))).c_str()), 0);
+  EXPECT_GT(std::filesystem::file_size(path("h.png")), 5 * blank);
 }
 
 TEST_F(Cli, FastMethodStaysWithinItsBound) {

@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include "frames_plot.hpp"
 #include "plots.hpp"
 #include "splinepace/io/input.hpp"
 #include "splinepace/io/text.hpp"
@@ -31,14 +32,28 @@ class PlotSink final : public job::SampleSink {
   void prepare(const job::SampleChunk& c, unsigned part) override { next_.prepare(c, part); }
   void consume(const job::SampleChunk& c) override {
     next_.consume(c);
-    kept_.consume(c);
+    if (c[job::Column::z]) kept3_.consume(c);
+    else kept_.consume(c);
+    if (const double* w = c[job::Column::qw])
+      for (std::size_t i = 0; i < c.size; ++i)
+        quaternions_.push_back({w[i], c[job::Column::qx][i], c[job::Column::qy][i], c[job::Column::qz][i]});
   }
   const std::vector<Sample<2>>& samples() const { return kept_.samples(); }
+  const std::vector<Sample<3>>& samples3() const { return kept3_.samples(); }
+  const std::vector<Quaternion>& quaternions() const { return quaternions_; }
 
  private:
   job::SampleSink& next_;
   job::SampleCollector<2> kept_;
+  job::SampleCollector<3> kept3_;
+  std::vector<Quaternion> quaternions_;
 };
+
+/// v turned by the unit quaternion q.
+Vec3 rotated(const Quaternion& q, const Vec3& v) {
+  const Vec3 u{{q.x, q.y, q.z}};
+  return v + cross(u, cross(u, v) + v * q.w) * 2.0;
+}
 
 /// Passes the samples on and, on a terminal, shows how far a long run is: one line on stderr,
 /// rewritten at most four times a second from the first second on, erased at the end. Never in
@@ -118,10 +133,27 @@ int run_many_paths(const job::SampleSpec& spec, const OutputArgs& a, io::OutputF
   return 0;
 }
 
-void write_plots(const OutputArgs& a, const job::SampleSpec& spec, const job::Path& path,
-                 const std::vector<Sample<2>>& samples, const nlohmann::json& summary) {
+void write_plots(const OutputArgs& a, const job::SampleSpec& spec, const job::Path& path, const PlotSink& plot,
+                 const nlohmann::json& summary) {
+  const double fps = summary["time"].is_null() ? 24.0 : summary["time"]["fps"].get<double>();
   path.visit([&](const auto& f) {
-    if constexpr (std::decay_t<decltype(f.spline)>::dimension == 2) {
+    if constexpr (std::decay_t<decltype(f.spline)>::dimension == 3) {
+      // The frames from the quaternions: the local axes taken to the tangent and the up.
+      Plot3 p{plot.samples3(), {}};
+      for (const Quaternion& q : plot.quaternions()) {
+        const Vec3 t = rotated(q, spec.frame.forward_axis), u = rotated(q, spec.frame.up_axis);
+        p.frames.push_back({t, u, cross(t, u)});
+      }
+      const std::string title = std::to_string(p.samples.size()) + " samples, rule " + job::rule_name(spec.rule) +
+                                (spec.frame.mode ? ", frames " + summary["frame"]["mode"].get<std::string>() : "");
+      for (const auto& [file, animated] : {std::pair{a.svg, false}, std::pair{a.animate, true}}) {
+        if (file.empty()) continue;
+        io::OutputFile out(file);
+        out.write(frames_plot_svg(f.spline, p, title, animated ? std::optional<double>(fps) : std::nullopt));
+        out.commit();
+      }
+    } else {
+      const std::vector<Sample<2>>& samples = plot.samples();
       const std::string title = std::to_string(samples.size()) + " samples, rule " + job::rule_name(spec.rule) +
                                 ", method " + job::method_name(spec.method.method);
       if (!a.svg.empty()) {
@@ -130,7 +162,6 @@ void write_plots(const OutputArgs& a, const job::SampleSpec& spec, const job::Pa
         out.commit();
       }
       if (!a.animate.empty()) {
-        const double fps = summary["time"].is_null() ? 24.0 : summary["time"]["fps"].get<double>();
         io::OutputFile out(a.animate);
         out.write(animation_svg({{curve_panel(f.spline, samples, title, 0, 0, 600, 340), samples}}, 600, 340, fps));
         out.commit();
@@ -166,7 +197,8 @@ int run_sample(const job::OptionList& options, const OutputArgs& a) {
   job::validate(spec);
   const bool plots = !a.svg.empty() || !a.animate.empty();
   if (plots) {
-    if (data.dimension != 2) usage_error("--svg and --animate plot planar curves only; this input is 3D");
+    if (data.dimension != 2 && spec.frame.mode && !spec.columns.empty())
+      usage_error("--svg and --animate draw a 3D run's frames from its quaternions: leave out --columns");
     for (const std::string& f : {a.svg, a.animate})
       if (!f.empty() && (f == a.out || io::same_file(f, a.out))) usage_error(f + " is also the --out file");
   }
@@ -188,7 +220,7 @@ int run_sample(const job::OptionList& options, const OutputArgs& a) {
   nlohmann::json summary = job::run_sample(spec, path, plots ? static_cast<job::SampleSink&>(plot) : sink);
   sink.clear();
   output.finish(summary, t_read);
-  if (plots) write_plots(a, spec, path, plot.samples(), summary);
+  if (plots) write_plots(a, spec, path, plot, summary);
   return 0;
 }
 
