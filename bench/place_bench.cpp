@@ -2,10 +2,14 @@
 // M = 10^6 samples (the core issue's case), reported as ns per sample.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <random>
+
 #include "bench_curves.hpp"
 #include "splinepace/arc_length.hpp"
 #include "splinepace/cubic_spline.hpp"
 #include "splinepace/fast_placement.hpp"
+#include "splinepace/frames.hpp"
 #include "splinepace/placement.hpp"
 #include "splinepace/rules.hpp"
 
@@ -159,3 +163,46 @@ static void BM_PlaceUniformExactParallel(benchmark::State& state) {
   bench::report_per_sample(state, count);
 }
 BENCHMARK(BM_PlaceUniformExactParallel)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Frames along a 3D path (issue: orientation): the rotation-minimizing frame's quaternion at each
+// sample of an exact placement, against the placement alone (position only), on a 3D random walk
+// of 10^3 points; the frames' grid is built once outside the loop (its build time is a counter).
+static splinepace::CubicSpline<3> walk3(std::size_t n) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> len(0.2, 1.8);
+  std::vector<splinepace::Vec3> pts;
+  splinepace::Vec3 p{};
+  for (std::size_t i = 0; i < n; ++i) {
+    pts.push_back(p);
+    const splinepace::Vec3 d{{g(rng), g(rng), g(rng)}};
+    p += d * (len(rng) / splinepace::norm(d));
+  }
+  return splinepace::fit_cubic_spline<3>(pts, {});
+}
+
+static void BM_Frames3D(benchmark::State& state) {
+  const auto spline = walk3(1000);
+  const splinepace::ArcLengthTable<3> table(spline);
+  const std::size_t count = 100000;
+  const auto targets = splinepace::map_to_targets(splinepace::uniform_positions(count), table.path_length());
+  std::vector<splinepace::Sample<3>> out(count);
+  const auto t0 = std::chrono::steady_clock::now();
+  const splinepace::FrameField frames(table, {});
+  const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const bool with_frames = state.range(0) == 1;
+  const splinepace::Vec3 x{{1, 0, 0}}, z{{0, 0, 1}};
+  for (auto _ : state) {
+    splinepace::place_exact_sorted<3>(table, targets, out);
+    if (with_frames) {
+      double sink = 0.0;
+      for (const auto& s : out) sink += frames.quaternion_at({s.segment, s.t}, s.s, x, z).w;
+      benchmark::DoNotOptimize(sink);
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  bench::report_per_sample(state, count);
+  state.counters["frames_build_ms"] = build_ms;
+  state.counters["grid_steps"] = static_cast<double>(frames.report().grid_steps);
+}
+BENCHMARK(BM_Frames3D)->Arg(0)->Arg(1)->ArgName("frames")->Unit(benchmark::kMillisecond);

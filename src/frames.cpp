@@ -330,7 +330,8 @@ Frame FrameField::at(SegmentParam at, double s, double roll) const {
   switch (options_.mode) {
     case FrameMode::rmf: {
       const double total = table_->path_length();
-      up = turn(carried(at, tangent), tangent, total > 0.0 ? seam_ * (s / total) : 0.0);
+      up = carried(at, tangent);
+      if (seam_ != 0.0 && total > 0.0) up = turn(up, tangent, seam_ * (s / total));
       break;
     }
     case FrameMode::up: {

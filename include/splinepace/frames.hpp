@@ -103,14 +103,14 @@ class FrameField {
   const FrameOptions& options() const { return options_; }
 
  private:
-  /// Every 16th point of a segment's grid (and its start): the march to a sample starts at the
+  /// Every 8th point of a segment's grid (and its start): the march to a sample starts at the
   /// checkpoint before it and repeats the grid's steps, so it gives the grid's own numbers.
   struct Checkpoint {
     Vec3 up;      // the transported reference vector there
     Vec3 normal;  // frenet: the last defined principal normal at or before it (0 if none yet)
     Quaternion q{};  // the frame's quaternion for local x forward, z up, signs continuous in path order
   };
-  static constexpr std::size_t checkpoint_every = 16;
+  static constexpr std::size_t checkpoint_every = 8;
   /// The transported reference vector at (segment, t) with unit tangent `tangent`.
   Vec3 carried(SegmentParam at, const Vec3& tangent) const;
   /// frenet: the last defined principal normal at or before grid point `node` of segment i.
