@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "job_support.hpp"
@@ -130,4 +131,46 @@ TEST(JobFrames, BadFrameOptionsAreRefusedWithTheReason) {
   EXPECT_THAT([&] { (void)job::run_sample(test::spec_of({{"count", "5"}, {"frame", "rmf"}, {"roll-expr", "1/(s-s)"}}), test::walk(5, 3, 1), sink); },
               ThrowsMessage<Error>(HasSubstr("--roll-expr is not finite")));
   EXPECT_TRUE(sink.columns.empty()) << "nothing reached the sink";
+}
+
+// The input's roll column: per data point, linear in arc length between them. A constant column
+// is the same bank as the constant expression; a column that grows by 30 degrees a point gives
+// at each knot its own value; one with the expression, or on a 2D path, is refused.
+TEST(JobFrames, ARollColumnBanksTheFramesLinearlyInArcLength) {
+  PointData points = test::walk(8, 3, 4);
+  const job::OptionList options{{"count", "400"}, {"frame", "rmf"}, {"frame-vectors", "true"}};
+  const Recorder plain = run(points, options);
+  points.roll.assign(points.size(), 30.0);
+  const Recorder column = run(points, options);
+  job::OptionList with_expr = options;
+  with_expr.emplace_back("roll-expr", "30");
+  points.roll.clear();
+  const Recorder expr = run(points, with_expr);
+  for (const job::Column c : {job::Column::ux, job::Column::uy, job::Column::uz})
+    for (std::size_t k = 0; k < 400; ++k) ASSERT_NEAR(column.values.at(c)[k], expr.values.at(c)[k], 1e-15);
+  // Growing roll: at sample k the up is the plain one turned by the interpolated angle.
+  for (std::size_t i = 0; i < points.size(); ++i) points.roll.push_back(30.0 * static_cast<double>(i));
+  const Recorder growing = run(points, options);
+  const job::Path path(points, test::spec_of(options).fit, 1);
+  path.visit([&](const auto& f) {
+    if constexpr (std::decay_t<decltype(f.spline)>::dimension == 3) {
+      const auto lengths = f.table.knot_lengths();
+      for (std::size_t k = 0; k < 400; ++k) {
+        const std::size_t i = static_cast<std::size_t>(growing.values.at(job::Column::segment)[k]) - 1;
+        const double s = growing.values.at(job::Column::s)[k];
+        const double want = 30.0 * (static_cast<double>(i) + (s - lengths[i]) / (lengths[i + 1] - lengths[i]));
+        double c = 0.0;
+        for (const job::Column a : {job::Column::ux, job::Column::uy, job::Column::uz})
+          c += plain.values.at(a)[k] * growing.values.at(a)[k];
+        // The angle between the ups (unsigned, so compared below 180 degrees, the first 6 knots).
+        if (want < 170.0) {
+          ASSERT_NEAR(std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / 3.14159265358979323846, want, 1e-6) << k;
+        }
+      }
+    }
+  });
+  EXPECT_THAT([&] { (void)run(points, with_expr); }, ThrowsMessage<Error>(HasSubstr("two rolls")));
+  PointData flat = test::walk(5, 2, 1);
+  flat.roll.assign(flat.size(), 1.0);
+  EXPECT_THAT([&] { (void)run(flat, {{"count", "5"}}); }, ThrowsMessage<Error>(HasSubstr("for 3D paths")));
 }

@@ -289,3 +289,35 @@ TEST(Frames, QuaternionsRotateTheLocalAxesOntoTheFrame) {
     }
   }
 }
+
+// A rotation-minimizing frame has no twist: between consecutive samples the up turns about the
+// tangent only by what the discrete steps leave, which falls at least as the square of the
+// spacing (here: halving the spacing divides the largest twist by at least 4).
+TEST(Frames, TheTwistBetweenSamplesFallsAsTheSpacingSquared) {
+  const auto spline = fit3(reference::random_walk(20, 3, 11));
+  const ArcLengthTable<3> table(spline);
+  const FrameField field(table, {});
+  const auto largest_twist = [&](int m) {
+    double worst = 0.0;
+    Frame previous = field.at({0, 0.0}, 0.0);
+    for (int k = 1; k <= m; ++k) {
+      const double s = std::min(table.path_length() * k / m, table.path_length());
+      const Frame f = field.at(table.param_at(s), s);
+      // The previous up carried by the smallest rotation taking the previous tangent to this one.
+      const Vec3 axis = cross(previous.tangent, f.tangent);
+      const double sin_a = norm(axis), cos_a = dot(previous.tangent, f.tangent);
+      Vec3 carried = previous.up;
+      if (sin_a > 0.0) {
+        const Vec3 n = axis * (1.0 / sin_a);
+        carried = previous.up * cos_a + cross(n, previous.up) * sin_a + n * (dot(n, previous.up) * (1.0 - cos_a));
+      }
+      worst = std::max(worst, std::fabs(std::atan2(dot(cross(carried, f.up), f.tangent), dot(carried, f.up))));
+      previous = f;
+    }
+    return worst;
+  };
+  const double coarse = largest_twist(500), fine = largest_twist(1000);
+  EXPECT_GT(coarse, 0.0);
+  EXPECT_LE(fine, coarse / 4.0) << "coarse " << coarse << ", fine " << fine;
+  RecordProperty("twist_ratio", test::sci(coarse / fine));
+}

@@ -132,3 +132,16 @@ TEST(NumberColumn, NamesTheBadLine) {
   EXPECT_THAT([] { io::parse_number_column("# nothing\n\n", "d.txt"); },
               ThrowsMessage<Error>(HasSubstr("d.txt: no numbers")));
 }
+
+// A roll column (degrees per point, the frames' bank) is read beside the coordinates, also
+// when --coords names them; without one the roll is empty.
+TEST(IoPoints, ARollColumnIsReadPerPoint) {
+  const auto p = io::parse_points_csv("x,y,z,roll\n0,0,0,5\n1,2,3,-7.5\n", "r.csv");
+  EXPECT_EQ(p.dimension, 3);
+  EXPECT_EQ(p.roll, (std::vector<double>{5, -7.5}));
+  io::PointColumns named;
+  named.coords = {"a", "b", "c"};
+  const auto q = io::parse_points_csv("a,b,c,roll,note\n0,0,0,1,x\n1,2,3,2,y\n", "r.csv", named);
+  EXPECT_EQ(q.roll, (std::vector<double>{1, 2}));
+  EXPECT_TRUE(io::parse_points_csv("x,y,z\n0,0,0\n1,2,3\n", "r.csv").roll.empty());
+}

@@ -22,6 +22,9 @@ struct PointData {
   /// Kochanek–Bartels parameters per point, from optional CSV columns tension, continuity,
   /// bias (empty when the file has none of them; a missing one of the three is 0).
   std::vector<double> tension, continuity, bias;
+  /// A roll about the tangent per point, degrees, from an optional CSV column roll (empty when
+  /// the file has none): the frames' bank, interpolated linearly in arc length.
+  std::vector<double> roll;
   /// The points are the control polygon P0, C, C, P1, ... of an SVG path (a Bézier path).
   bool control_polygon = false;
 

@@ -35,7 +35,7 @@ std::vector<std::string> tcb_names_in(std::string_view text) {
   std::vector<std::string> out;
   const std::size_t end = text.find('\n');
   const std::string_view first = text.substr(0, end);
-  for (const char* name : {"tension", "continuity", "bias"})
+  for (const char* name : {"tension", "continuity", "bias", "roll"})
     if (first.find(name) != std::string_view::npos) out.emplace_back(name);
   return out;
 }
@@ -46,6 +46,7 @@ namespace {
 
 bool known_column(const std::string& name, const std::string& id_column) {
   return name == "x" || name == "y" || name == "z" || name == "tension" || name == "continuity" || name == "bias" ||
+         name == "roll" ||
          (!id_column.empty() && name == id_column);
 }
 
@@ -55,7 +56,7 @@ bool known_column(const std::string& name, const std::string& id_column) {
 struct PointTable {
   CsvTable table;
   std::vector<std::size_t> cols;  // the coordinates' columns
-  std::size_t tension, continuity, bias;  // table.columns where absent
+  std::size_t tension, continuity, bias, roll;  // table.columns where absent
   bool tcb = false;
 };
 
@@ -67,7 +68,7 @@ PointTable point_table(std::string_view text, const std::string& source, const P
   PointTable p;
   CsvTable& table = p.table;
   const std::string unknown_hint =
-      "; expected x, y and optionally z, tension, continuity, bias" +
+      "; expected x, y and optionally z, tension, continuity, bias, roll" +
       (id_column.empty() ? std::string() : " and the --group-by column " + quote_value(id_column)) +
       " (or name the coordinates with --coords, e.g. --coords x,y, and the other columns are ignored)";
   if (!id_column.empty()) {
@@ -127,6 +128,7 @@ PointTable point_table(std::string_view text, const std::string& source, const P
   p.tension = table.column("tension");
   p.continuity = table.column("continuity");
   p.bias = table.column("bias");
+  p.roll = table.header.empty() ? table.columns : table.column("roll");
   p.tcb = !table.header.empty() &&
           (p.tension != table.columns || p.continuity != table.columns || p.bias != table.columns);
   return p;
@@ -148,6 +150,8 @@ PointData rows_to_points(PointTable& p, std::size_t r0, std::size_t r1, bool tak
     for (std::size_t r = r0; r < r1; ++r)
       for (std::size_t c : p.cols) out.coords.push_back(table.at(r, c));
   }
+  if (p.roll != table.columns)
+    for (std::size_t r = r0; r < r1; ++r) out.roll.push_back(table.at(r, p.roll));
   if (p.tcb)
     for (std::size_t r = r0; r < r1; ++r) {
       out.tension.push_back(p.tension != table.columns ? table.at(r, p.tension) : 0.0);

@@ -2,6 +2,7 @@
 #include "splinepace/job/path.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <vector>
 
 #include "names.hpp"
@@ -93,8 +94,23 @@ Path::Path(const PointData& points, const FitSpec& fit, unsigned threads)
       usage_error("SVG paths are Bézier curves: leave out --curve or use bezier");
     fit_.curve = Curve::bezier;
   }
+  // The roll column at the knots: a closed curve's last knot is its first point again.
+  const auto knot_roll = [&](std::size_t knots, bool closed) {
+    std::vector<double> roll = points.roll;
+    if (roll.empty()) return roll;
+    if (points.dimension != 3) usage_error(points.source + ": a roll column is for 3D paths (a 2D path's frame is its heading)");
+    if (fit_.curve == Curve::bezier) usage_error(points.source + ": a roll column needs points the curve passes through, not a Bézier control polygon");
+    if (closed && roll.size() + 1 == knots) roll.push_back(roll.front());
+    if (roll.size() != knots)
+      usage_error(points.source + ": the roll column has " + std::to_string(roll.size()) + " values for the curve's " +
+                  std::to_string(knots) + " knots (one per data point; an additional point has none)");
+    for (std::size_t i = 0; i < roll.size(); ++i)
+      if (!std::isfinite(roll[i])) usage_error(points.source + ": roll value " + std::to_string(i + 1) + " is not finite");
+    return roll;
+  };
   const auto t0 = Clock::now();
   if (points.dimension == 2) {
+    (void)knot_roll(0, false);
     CubicSpline<2> s = fit_curve<2>(points, fit_);
     fit_ms_ = ms_since(t0);
     const auto t1 = Clock::now();
@@ -104,7 +120,8 @@ Path::Path(const PointData& points, const FitSpec& fit, unsigned threads)
     CubicSpline<3> s = fit_curve<3>(points, fit_);
     fit_ms_ = ms_since(t0);
     const auto t1 = Clock::now();
-    d3_ = std::make_shared<const Fitted<3>>(std::move(s), threads);
+    std::vector<double> roll = knot_roll(s.path_segment_count() + 1, s.closed());
+    d3_ = std::make_shared<const Fitted<3>>(std::move(s), threads, std::move(roll));
     table_ms_ = ms_since(t1);
   }
 }

@@ -154,6 +154,8 @@ WalkSampler<D>::WalkSampler(const SampleSpec& spec, const Plan& plan, const Timi
   const FrameSpec& frame = spec.frame;
   if (!frame.mode) return;
   const auto tf = Clock::now();
+  if (!f.knot_roll.empty() && !frame.roll_expr.empty())
+    usage_error("--roll-expr and the input's roll column are two rolls: give one");
   if constexpr (D == 2) {
     const char* three_d = frame.vectors                      ? "--frame-vectors"
                           : !frame.roll_expr.empty()          ? "--roll-expr"
@@ -181,6 +183,13 @@ void WalkSampler<D>::add_frame(Scratch<D>& sc, const Sample<D>& s, double within
     x.heading = heading_->at(at);
   } else {
     double roll = 0.0;
+    if (const std::vector<double>& knot = f_.knot_roll; !knot.empty()) {
+      // The roll column, linear in arc length between the knots.
+      const auto lengths = f_.table.knot_lengths();
+      const std::size_t i = s.segment;
+      const double s0 = lengths[i], s1 = lengths[i + 1], w = s1 > s0 ? std::clamp((within - s0) / (s1 - s0), 0.0, 1.0) : 0.0;
+      roll = (knot[i] + w * (knot[i + 1] - knot[i])) * (3.14159265358979323846 / 180.0);
+    }
     if (!spec_.frame.roll_expr.empty()) {
       if (!sc.roll) sc.roll.emplace(spec_.frame.roll_expr);
       const double degrees = (*sc.roll)(path_point(f_.table, at));

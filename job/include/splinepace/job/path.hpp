@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <vector>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,11 +19,14 @@ namespace splinepace::job {
 /// A spline and its arc-length table, kept together (the table points into the spline).
 template <int D>
 struct Fitted {
-  Fitted(CubicSpline<D> s, unsigned threads) : spline(std::move(s)), table(spline, threads) {}
+  Fitted(CubicSpline<D> s, unsigned threads, std::vector<double> roll = {})
+      : spline(std::move(s)), table(spline, threads), knot_roll(std::move(roll)) {}
   Fitted(const Fitted&) = delete;
   Fitted& operator=(const Fitted&) = delete;
   const CubicSpline<D> spline;
   const ArcLengthTable<D> table;
+  /// The input's roll column at each knot of the sampled range (degrees; empty: none).
+  const std::vector<double> knot_roll;
 };
 
 class Path {
