@@ -11,7 +11,9 @@
 
   const state = {
     module: null,
-    points: [],             // [{x, y, t, c, b}]
+    points: [],             // [{x, y, z, t, c, b}] (z only for a 3D path)
+    dimension: 2,           // 3 for a 3D path: an orthographic view you turn by dragging
+    turn: { azimuth: 0.6, elevation: 0.45 },
     selected: -1,
     view: null,             // {scale, cx, cy}: data -> screen
     curve: null,            // the drawn curve's samples
@@ -41,10 +43,16 @@
   function isTcb() { return value('curve') === 'kochanek-bartels'; }
 
   function pointsCsv() {
-    const tcb = isTcb();
-    const rows = [tcb ? 'x,y,tension,continuity,bias' : 'x,y'];
-    for (const p of state.points) rows.push(tcb ? `${p.x},${p.y},${p.t},${p.c},${p.b}` : `${p.x},${p.y}`);
+    const tcb = isTcb(), three = state.dimension === 3;
+    const rows = [(three ? 'x,y,z' : 'x,y') + (tcb ? ',tension,continuity,bias' : '')];
+    for (const p of state.points) rows.push((three ? `${p.x},${p.y},${p.z}` : `${p.x},${p.y}`) + (tcb ? `,${p.t},${p.c},${p.b}` : ''));
     return rows.join('\n') + '\n';
+  }
+
+  /** The frame options (3D; a 2D path has none drawn): --frame MODE with its vectors. */
+  function frameArgs() {
+    const mode = value('frame-mode');
+    return state.dimension === 3 && mode !== 'none' ? ['--frame', mode, '--frame-vectors'] : [];
   }
 
   /** The spline options of the form, as command-line arguments. */
@@ -121,7 +129,7 @@
       const spline = splineArgs();
       state.curve = sampleJson([...spline, '--rule', 'uniform', '--count', String(CURVE_SAMPLES), '--method', 'exact']).samples;
       const method = value('method');
-      state.run = sampleJson([...spline, ...ruleArgs(), ...timeArgs(), ...methodArgs(method)]);
+      state.run = sampleJson([...spline, ...ruleArgs(), ...timeArgs(), ...methodArgs(method), ...frameArgs()]);
       if (method === 'paper') {
         state.paper = { samples: state.run.samples };
       } else {
@@ -141,9 +149,16 @@
   }
 
   // ---- view: data coordinates (y up) to the drawing's pixels --------------------------------
+  /** A 3D point in the turned view's plane (x right, y up); a 2D point as it is. */
+  function projected(x, y, z) {
+    if (state.dimension !== 3) return [x, y];
+    const a = state.turn.azimuth, e = state.turn.elevation;
+    return [-Math.sin(a) * x + Math.cos(a) * y,
+            -Math.sin(e) * Math.cos(a) * x - Math.sin(e) * Math.sin(a) * y + Math.cos(e) * z];
+  }
   function fitView() {
-    let pts = state.points.map((p) => [p.x, p.y]);
-    if (state.curve) pts = pts.concat(state.curve.map((s) => [s.x, s.y]));
+    let pts = state.points.map((p) => projected(p.x, p.y, p.z));
+    if (state.curve) pts = pts.concat(state.curve.map((s) => projected(s.x, s.y, s.z)));
     if (pts.length === 0) pts = [[0, 0]];
     const xs = pts.map((p) => p[0]), ys = pts.map((p) => p[1]);
     const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
@@ -151,9 +166,10 @@
     const scale = Math.min((W - 2 * MARGIN) / Math.max(x1 - x0, span * 1e-3), (H - 2 * MARGIN) / Math.max(y1 - y0, span * 1e-3));
     state.view = { scale, cx: (x0 + x1) / 2, cy: (y0 + y1) / 2 };
   }
-  function toScreen(x, y) {
+  function toScreen(x, y, z) {
     const v = state.view;
-    return [W / 2 + (x - v.cx) * v.scale, H / 2 - (y - v.cy) * v.scale];
+    const [u, w] = projected(x, y, z);
+    return [W / 2 + (u - v.cx) * v.scale, H / 2 - (w - v.cy) * v.scale];
   }
   function toData(px, py) {
     const v = state.view;
@@ -193,7 +209,7 @@
     const curvePath = $('curve-path');
     if (state.curve) {
       curvePath.setAttribute('d', state.curve.map((s, i) => {
-        const [px, py] = toScreen(s.x, s.y);
+        const [px, py] = toScreen(s.x, s.y, s.z);
         return `${i ? 'L' : 'M'}${px.toFixed(2)},${py.toFixed(2)}`;
       }).join(' '));
     } else {
@@ -205,8 +221,8 @@
     if (isBezier() && state.points.length > 1) {
       for (let i = 0; i + 1 < state.points.length; ++i) {
         if (i % 3 === 1) continue;  // P0-C1 and C2-P1 are the handles; C1-C2 is not drawn
-        const [ax, ay] = toScreen(state.points[i].x, state.points[i].y);
-        const [bx, by] = toScreen(state.points[i + 1].x, state.points[i + 1].y);
+        const [ax, ay] = toScreen(state.points[i].x, state.points[i].y, state.points[i].z);
+        const [bx, by] = toScreen(state.points[i + 1].x, state.points[i + 1].y, state.points[i + 1].z);
         el('line', { x1: ax, y1: ay, x2: bx, y2: by, stroke: '#9aa5b4', 'stroke-dasharray': '4 3' }, polygon);
       }
     }
@@ -217,7 +233,7 @@
     const speeds = run.map((s) => s.speed).filter(Number.isFinite);
     const vmin = Math.min(...speeds), vmax = Math.max(...speeds);
     for (const s of run) {
-      const [px, py] = toScreen(s.x, s.y);
+      const [px, py] = toScreen(s.x, s.y, s.z);
       const f = vmax > vmin ? (s.speed - vmin) / (vmax - vmin) : 0.5;
       el('circle', { cx: px.toFixed(2), cy: py.toFixed(2), r: 4, fill: speedColour(f), stroke: '#222222', 'stroke-width': 0.5,
                      class: 'sample' }, samples);
@@ -240,7 +256,7 @@
     const open = isBezier() || value('end') !== 'periodic';
     const extra = open && value('extra') === 'last' ? state.points.length - 1 : -1;
     state.points.forEach((p, i) => {
-      const [px, py] = toScreen(p.x, p.y);
+      const [px, py] = toScreen(p.x, p.y, p.z);
       const control = isBezier() && i % 3 !== 0;  // Bézier control points are squares
       const tag = control ? 'rect' : 'circle';
       let e = layer.childNodes[i];
@@ -263,12 +279,29 @@
   function drawMover() {
     const mover = $('mover');
     const run = state.run ? state.run.samples : [];
-    if (!run.length) { mover.setAttribute('visibility', 'hidden'); $('frame').textContent = 'frame 0'; return; }
+    if (!run.length) {
+      mover.setAttribute('visibility', 'hidden');
+      clear($('mover-axes'));
+      $('frame').textContent = 'frame 0';
+      return;
+    }
     const s = run[Math.min(state.frame, run.length - 1)];
-    const [px, py] = toScreen(s.x, s.y);
+    const [px, py] = toScreen(s.x, s.y, s.z);
     mover.setAttribute('cx', px.toFixed(2));
     mover.setAttribute('cy', py.toFixed(2));
     mover.setAttribute('visibility', 'visible');
+    // A 3D run with frames: the object's axes, tangent red, up green, side blue.
+    const axes = $('mover-axes');
+    clear(axes);
+    if (s.tx !== undefined) {
+      const size = 60 / state.view.scale;
+      const side = [s.ty * s.uz - s.tz * s.uy, s.tz * s.ux - s.tx * s.uz, s.tx * s.uy - s.ty * s.ux];
+      for (const [d, colour] of [[[s.tx, s.ty, s.tz], '#d62728'], [[s.ux, s.uy, s.uz], '#2ca02c'], [side, '#1f77b4']]) {
+        const [qx, qy] = toScreen(s.x + size * d[0], s.y + size * d[1], s.z + size * d[2]);
+        el('line', { x1: px.toFixed(2), y1: py.toFixed(2), x2: qx.toFixed(2), y2: qy.toFixed(2), stroke: colour, 'stroke-width': 3,
+                     class: 'frame-axis' }, axes);
+      }
+    }
     $('frame').textContent = `frame ${state.frame + 1} / ${run.length}`;
   }
 
@@ -426,12 +459,26 @@
       event.preventDefault();
       return;
     }
+    if (state.dimension === 3) {  // the empty canvas of a 3D path: drag to turn the view
+      drag = { turn: [px, py, state.turn.azimuth, state.turn.elevation] };
+      $('drawing').setPointerCapture(event.pointerId);
+      event.preventDefault();
+      return;
+    }
     const [x, y] = toData(px, py);
     addPoint(x, y);
   }
   function onPointerMove(event) {
     if (!drag) return;
     const [px, py] = pointerPixels(event);
+    if (drag.turn) {
+      const [x0, y0, a0, e0] = drag.turn;
+      state.turn = { azimuth: a0 - (px - x0) * 0.01, elevation: Math.max(-1.5, Math.min(1.5, e0 + (py - y0) * 0.01)) };
+      fitView();
+      draw();
+      return;
+    }
+    if (state.dimension === 3) return;  // 3D points are selected, edited in the form, not dragged
     const [x, y] = toData(px, py);
     const p = state.points[drag.index];
     p.x = x; p.y = y;
@@ -491,12 +538,14 @@
   /** Takes the points the command's reader returns (a points file, an SVG file or path data). */
   function usePoints(r) {
     if (r.error) { state.error = r.error; draw(); return false; }
-    if (r.dimension !== 2) { state.error = `splinepace: the page draws planar paths; this input has ${r.dimension} coordinates per point`; draw(); return false; }
+    const d = r.dimension;
     const pts = [];
-    for (let i = 0; i * 2 < r.points.length; ++i) {
-      pts.push({ x: r.points[2 * i], y: r.points[2 * i + 1], t: r.tension ? r.tension[i] : 0,
-                 c: r.continuity ? r.continuity[i] : 0, b: r.bias ? r.bias[i] : 0 });
+    for (let i = 0; i * d < r.points.length; ++i) {
+      pts.push({ x: r.points[d * i], y: r.points[d * i + 1], z: d === 3 ? r.points[d * i + 2] : undefined,
+                 t: r.tension ? r.tension[i] : 0, c: r.continuity ? r.continuity[i] : 0, b: r.bias ? r.bias[i] : 0 });
     }
+    state.dimension = d;
+    $('drawing').dataset.dimension = String(d);
     stop();
     state.points = pts;
     state.selected = -1;

@@ -212,6 +212,35 @@ test('an SVG path becomes a draggable Bézier path', async () => {
   assert.match(await errorText(), /arc/i);
 });
 
+test('a 3D path is drawn in a view that turns, with the moving object\'s frame', async () => {
+  let csv = 'x,y,z\n';
+  for (let k = 0; k <= 32; ++k) csv += `${Math.cos(k * 0.4)},${Math.sin(k * 0.4)},${0.1 * k}\n`;
+  const n = await updates();
+  await page.setInputFiles('#file', { name: 'helix.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
+  await settled(n);
+  assert.equal(await errorText(), '');
+  assert.equal(await page.evaluate(() => window.splinepacePage.state.dimension), 3);
+  const run = await samples();
+  assert.ok(run.length > 2 && run.every((s) => Number.isFinite(s.z) && Number.isFinite(s.qw) && Number.isFinite(s.tx)));
+  assert.equal(await page.locator('#mover-axes .frame-axis').count(), 3);
+  // Dragging the empty canvas turns the view: the curve's drawing changes, the samples do not.
+  const before = await page.getAttribute('#curve-path', 'd');
+  const box = await page.locator('#drawing').boundingBox();
+  await page.mouse.move(box.x + 30, box.y + 30);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 130, box.y + 60, { steps: 5 });
+  await page.mouse.up();
+  assert.notEqual(await page.getAttribute('#curve-path', 'd'), before);
+  assert.ok(await drawingIsFinite());
+  assert.deepEqual(problems, []);
+  // Back to the figure-eight (2D) for the tests that follow.
+  const m = await updates();
+  await page.click('#reset');
+  await settled(m);
+  assert.equal(await page.evaluate(() => window.splinepacePage.state.dimension), 2);
+  assert.equal(await page.locator('#mover-axes .frame-axis').count(), 0);
+});
+
 test('the page computes what the native command computes', { skip: !nativeCli && 'SPLINEPACE_CLI not set' }, async () => {
   // The same points, curve, rule and method through the page and through the native binary.
   const n = await updates();
