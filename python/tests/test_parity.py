@@ -58,7 +58,7 @@ def python_call(args):
     curve, kw, i = None, {}, 0
     while i < len(args):
         name = args[i][2:]
-        if name in ("local", "spacing-fit", "verify"):  # flags
+        if name in ("local", "spacing-fit", "verify", "frame-vectors"):  # flags
             kw[name.replace("-", "_")] = True
             i += 1
             continue
@@ -97,8 +97,9 @@ def run_cli(args):
 def without_timings(summary):
     s = json.loads(json.dumps(summary))
     s.pop("timings_ms", None)
-    if "fast" in s:
-        s["fast"].pop("build_ms", None)
+    for part in ("fast", "frame"):
+        if part in s:
+            s[part].pop("build_ms", None)
     return s
 
 
@@ -148,6 +149,12 @@ SAMPLE_CASES = [
     ["--in", "@pts", "--spacing", "0.25", "--fps", "30"],
     ["--in", "@closed", "--end", "periodic", "--spacing", "0.3", "--laps", "2", "--method", "fast"],
     ["--in", "@table", "--coords", "lon,lat", "--count", "20", "--columns", "time,x,y", "--duration", "1.5"],
+    ["--in", "@helix", "--count", "300", "--frame", "rmf", "--frame-vectors", "--roll-expr", "20*s",
+     "--axes", "z:forward,y:up"],
+    ["--in", "@helix", "--count", "200", "--frame", "up:0,0,1", "--rule", "ease", "--ease", "ease-in-out"],
+    ["--in", "@helix", "--count", "200", "--frame", "frenet", "--method", "fast"],
+    ["--in", "@helix", "--count", "200", "--frame", "rmf", "--up", "1,0,0", "--threads", "2"],
+    ["--in", "@closed", "--end", "periodic", "--count", "50", "--frame", "rmf"],
 ]
 
 ERROR_CASES = [
@@ -170,6 +177,10 @@ ERROR_CASES = [
     ["--in", "@table", "--count", "5"],
     ["--in", "@fig8", "--extra", "last", "--rule", "speed", "--speed-expr", "abs(s-0.5)", "--count", "11", "--fps", "10"],
     ["--in", "@fig8", "--count", "5", "--carry", "linear"],
+    ["--in", "@helix", "--count", "5", "--frame", "up:0,0,0"],
+    ["--in", "@helix", "--count", "5", "--frame", "rmf", "--axes", "x:forward,x:up"],
+    ["--in", "@helix", "--count", "5", "--frame-vectors"],
+    ["--in", "@fig8", "--count", "5", "--frame", "rmf", "--frame-vectors"],
 ]
 
 
