@@ -15,6 +15,11 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const double kCosOneDegree = std::cos(kPi / 180.0);
 
+/// The step of a grid of `steps` equal steps over [0, h] that holds t (the last for t = h).
+std::size_t step_holding(double t, double h, std::size_t steps) {
+  return std::min(static_cast<std::size_t>(std::clamp(t, 0.0, h) / h * static_cast<double>(steps)), steps - 1);
+}
+
 Vec3 normalized(const Vec3& v) { return v * (1.0 / norm(v)); }
 
 /// v without its component along the unit vector n, normalized (v must not be parallel to n).
@@ -243,9 +248,7 @@ Quaternion FrameField::quaternion_at(SegmentParam at, double s, const Vec3& forw
   Quaternion q = frame_quaternion(f, forward, up);
   // The reference in these axes: the checkpoint's (x forward, z up) times the constant rotation
   // from these axes to those, which keeps the references' signs continuous.
-  const Segment<3>& seg = table_->spline().segments()[at.segment];
-  const std::size_t steps = steps_[at.segment];
-  const auto node = std::min(static_cast<std::size_t>(std::max(at.t, 0.0) / seg.h * static_cast<double>(steps)), steps - 1);
+  const std::size_t node = step_holding(at.t, table_->spline().segments()[at.segment].h, steps_[at.segment]);
   const Quaternion& base = checkpoints_[first_checkpoint_[at.segment] + node / checkpoint_every].q;
   const Quaternion change = local_change(forward, up);
   // A roll turns the frame about its tangent after the base frame: the reference turns with it.
@@ -283,7 +286,7 @@ HeadingField::HeadingField(const CubicSpline<2>& spline) : spline_(&spline) {
 double HeadingField::at(SegmentParam at) const {
   const Segment<2>& seg = spline_->segments()[at.segment];
   const double t = std::min(std::max(at.t, 0.0), seg.h);
-  const auto j = std::min(static_cast<std::size_t>(t / seg.h * static_cast<double>(steps)), steps - 1);
+  const std::size_t j = step_holding(t, seg.h, steps);
   const double base = node_[at.segment * steps + j];
   const double there = heading_of(seg, seg.h * static_cast<double>(j) / static_cast<double>(steps));
   return base + std::remainder(heading_of(seg, t) - there, 2.0 * kPi);
@@ -296,9 +299,8 @@ double FrameField::grid_t(std::size_t i, std::size_t j) const {
 
 Vec3 FrameField::carried(SegmentParam at, const Vec3& tangent) const {
   const Segment<3>& seg = table_->spline().segments()[at.segment];
-  const std::size_t steps = steps_[at.segment];
   const double t = std::min(std::max(at.t, 0.0), seg.h);
-  const auto node = std::min(static_cast<std::size_t>(t / seg.h * static_cast<double>(steps)), steps - 1);
+  const std::size_t node = step_holding(t, seg.h, steps_[at.segment]);
   std::size_t j = node / checkpoint_every * checkpoint_every;
   Vec3 u = checkpoints_[first_checkpoint_[at.segment] + j / checkpoint_every].up;
   Vec3 x = seg.position(grid_t(at.segment, j)), tan = unit_tangent(seg, grid_t(at.segment, j));
@@ -337,9 +339,7 @@ Frame FrameField::at(SegmentParam at, double s, double roll) const {
     case FrameMode::up: {
       // Between two grid points that follow the projection, the projection itself; else the
       // transport turned by the angle interpolated in arc length.
-      const std::size_t steps = steps_[at.segment];
-      const auto node = std::min(static_cast<std::size_t>(std::max(at.t, 0.0) / seg.h * static_cast<double>(steps)), steps - 1);
-      const std::size_t n = up_first_[at.segment] + node;
+      const std::size_t n = up_first_[at.segment] + step_holding(at.t, seg.h, steps_[at.segment]);
       if (up_tracking_[n] && up_tracking_[n + 1] && std::fabs(dot(tangent, *options_.up)) <= kCosOneDegree) {
         up = orthogonal_part(*options_.up, tangent);
       } else {
@@ -353,9 +353,7 @@ Frame FrameField::at(SegmentParam at, double s, double roll) const {
       if (const std::optional<Vec3> n = principal_normal(seg, at.t, tangent, spline.scale())) {
         up = *n;
       } else {
-        const std::size_t steps = steps_[at.segment];
-        const auto node = std::min(static_cast<std::size_t>(at.t / seg.h * static_cast<double>(steps)), steps - 1);
-        const Vec3 carry = carried_normal(at.segment, node);
+        const Vec3 carry = carried_normal(at.segment, step_holding(at.t, seg.h, steps_[at.segment]));
         // Before the first defined normal (a straight start) or on a straight path: the transport.
         const Vec3 projected = carry - tangent * dot(carry, tangent);
         up = dot(projected, projected) > 1e-24 ? normalized(projected) : carried(at, tangent);

@@ -88,24 +88,35 @@ std::optional<double> number(const Given& g, const char* option) {
   return parse_number(std::string("--") + option, *v);
 }
 
-std::vector<double> number_list(const Given& g, const char* option) {
-  const std::string* v = find(g, option);
+/// A comma-separated list of finite numbers, the value of `option` (for its messages).
+std::vector<double> numbers_in(const std::string& option, const std::string& text) {
   std::vector<double> out;
-  if (!v) return out;
-  const std::string name = std::string("--") + option;
   std::size_t start = 0;
   while (true) {
-    const std::size_t comma = v->find(',', start);
-    const std::string field = v->substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::size_t comma = text.find(',', start);
+    const std::string field = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     double x = 0;
     const auto r = detail::from_chars(field.data(), field.data() + field.size(), x);
     if (field.empty() || r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(x))
-      usage_error(name + " " + quote(*v) + ": " + quote(field) + " is not a finite number");
+      usage_error(option + " " + quote(text) + ": " + quote(field) + " is not a finite number");
     out.push_back(x);
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   return out;
+}
+
+std::vector<double> number_list(const Given& g, const char* option) {
+  const std::string* v = find(g, option);
+  return v ? numbers_in(std::string("--") + option, *v) : std::vector<double>{};
+}
+
+/// A flag (no value): given or not.
+bool flag(const Given& g, const char* option) {
+  const std::string* v = find(g, option);
+  if (!v) return false;
+  if (*v != "true" && *v != "false") usage_error(std::string("--") + option + " takes no value");
+  return *v == "true";
 }
 
 InputSpec input_of(const Given& g) {
@@ -225,15 +236,9 @@ void refuse_what_does_not_apply(const Given& g, const SampleSpec& spec, bool man
 
 /// X,Y,Z as a vector of three finite numbers, not all zero.
 Vec3 vector_of(const std::string& option, const std::string& text) {
-  Vec3 v{};
-  std::size_t start = 0, c = 0;
-  for (; c < 3; ++c) {
-    const std::size_t comma = text.find(',', start);
-    v[c] = parse_number(option, text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (c != 2 || text.find(',', start) != std::string::npos) usage_error(option + " " + quote(text) + ": give X,Y,Z");
+  const std::vector<double> n = numbers_in(option, text);
+  if (n.size() != 3) usage_error(option + " " + quote(text) + ": give X,Y,Z");
+  const Vec3 v{{n[0], n[1], n[2]}};
   if (!(norm(v) > 0.0)) usage_error(option + " " + quote(text) + ": the vector has zero length");
   return v;
 }
@@ -294,10 +299,7 @@ FrameSpec frame_of(const Given& g) {
     f.roll_expr = *v;
   }
   if (const std::string* v = find(g, "axes")) axes_of(*v, f);
-  if (const std::string* v = find(g, "frame-vectors")) {
-    if (*v != "true" && *v != "false") usage_error("--frame-vectors takes no value");
-    f.vectors = *v == "true";
-  }
+  f.vectors = flag(g, "frame-vectors");
   return f;
 }
 
@@ -305,12 +307,9 @@ MethodSpec method_of(const Given& g) {
   MethodSpec m;
   m.method = choose(g, "method", names::methods, Method::exact);
   if (const auto t = number(g, "tolerance")) m.tolerance = *t;
-  if (const auto* v = find(g, "verify")) {
-    if (*v != "true" && *v != "false") usage_error("--verify takes no value");
-    m.verify = *v == "true";
-    if (m.verify && m.method != Method::fast)
-      usage_error("--verify needs --method fast (the exact method's s is measured, the paper's is its own)");
-  }
+  m.verify = flag(g, "verify");
+  if (m.verify && m.method != Method::fast)
+    usage_error("--verify needs --method fast (the exact method's s is measured, the paper's is its own)");
   if (const auto* v = find(g, "m1")) m.paper.m1 = parse_whole("--m1", *v, 1, 1000000);
   m.paper.length = choose(g, "length", names::lengths, LengthAxis::polyline);
   m.paper.carry = choose(g, "carry", names::carries, Carry::euclid);
@@ -443,10 +442,7 @@ SampleSpec parse_sample_options(const OptionList& options, const OptionInputs& i
   spec.rule = rule_of(g, inputs);
   if (const auto* v = find(g, "count")) spec.count = parse_count(*v);
   spec.spacing = number(g, "spacing");
-  if (const auto* v = find(g, "spacing-fit")) {
-    if (*v != "true" && *v != "false") usage_error("--spacing-fit takes no value");
-    spec.spacing_fit = *v == "true";
-  }
+  spec.spacing_fit = flag(g, "spacing-fit");
   spec.duration = number(g, "duration");
   spec.fps = number(g, "fps");
   if (const auto* v = find(g, "laps")) spec.laps = parse_whole("--laps", *v, 1, 1000000000);
@@ -481,10 +477,7 @@ MeasureSpec parse_measure_options(const OptionList& options) {
 ImplicitSpec parse_implicit_options(const OptionList& options) {
   const Given g = collect(options, implicit_options());
   ImplicitSpec spec{input_of(g), fit_of(g)};
-  if (const auto* v = find(g, "local")) {
-    if (*v != "true" && *v != "false") usage_error("--local takes no value");
-    spec.local = *v == "true";
-  }
+  spec.local = flag(g, "local");
   return spec;
 }
 
