@@ -1,6 +1,7 @@
 #include "splinepace/io/features.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "splinepace/error.hpp"
 #include "splinepace/expr/speed_expression.hpp"
@@ -50,6 +51,25 @@ FeatureTable features_from_csv(const CsvTable& t) {
 
 FeatureTable read_features(const std::string& path) {
   return features_from_csv(parse_csv(read_text(path), display_name(path)));
+}
+
+FeatureTable features_from_columns(const std::string& source, const std::vector<std::string>& names,
+                                   const std::vector<std::vector<double>>& columns) {
+  CsvTable t;
+  t.source = source;
+  t.header = names;
+  t.columns = columns.size();
+  const std::size_t rows = columns.empty() ? 0 : columns[0].size();
+  for (const auto& c : columns)
+    if (c.size() != rows) throw Error(ErrorCode::invalid_argument, source + ": every column needs the same number of values");
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (const auto& c : columns) {
+      if (!std::isfinite(c[r])) throw Error(ErrorCode::invalid_argument, source + ": values must be finite numbers");
+      t.values.push_back(c[r]);
+    }
+    t.lines.push_back(r + 1);
+  }
+  return features_from_csv(t);
 }
 
 }  // namespace splinepace::io

@@ -133,26 +133,13 @@ Options options_of(const py::kwargs& kw) {
     }
     if (name == "features" && py::isinstance<py::dict>(value)) {
       // {"s": [...], "size": [...]} read as the features file would be.
-      io::CsvTable t;
-      t.source = "features";
-      t.header_line = 0;
+      std::vector<std::string> names;
       std::vector<std::vector<double>> cols;
       for (const auto& [k, v] : value.cast<py::dict>()) {
-        t.header.push_back(py::str(k));
+        names.push_back(py::str(k));
         cols.push_back(v.cast<std::vector<double>>());
       }
-      t.columns = cols.size();
-      const std::size_t rows = cols.empty() ? 0 : cols[0].size();
-      for (const auto& c : cols)
-        if (c.size() != rows) fail("features: every column needs the same number of values");
-      for (std::size_t r = 0; r < rows; ++r) {
-        for (const auto& c : cols) {
-          if (!std::isfinite(c[r])) fail("features: values must be finite numbers");
-          t.values.push_back(c[r]);
-        }
-        t.lines.push_back(r + 1);
-      }
-      o.features = io::features_from_csv(t);
+      o.features = io::features_from_columns("features", names, cols);
       o.list.emplace_back(name, std::string(kArray) + "features");
       continue;
     }
