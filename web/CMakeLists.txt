@@ -51,9 +51,12 @@ target_include_directories(splinepace_web PRIVATE "${root}/include" "${root}/io/
 target_include_directories(splinepace_web SYSTEM PRIVATE "${SPLINEPACE_WEB_HEADERS}")
 target_compile_options(splinepace_web PRIVATE -Wall -Wextra -fno-math-errno)
 target_link_libraries(splinepace_web PRIVATE web_deps)
-# One classic script with the wasm inside (base64): index.html opens from disk (file://), where
-# a browser fetches neither modules nor a separate .wasm.
-target_link_options(splinepace_web PRIVATE --bind -sSINGLE_FILE=1 -sMODULARIZE=1 -sEXPORT_NAME=createSplinepace
-                    -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,node -sEXPORTED_RUNTIME_METHODS=FS
-                    -sINCOMING_MODULE_JS_API=print,printErr)
-set_target_properties(splinepace_web PROPERTIES OUTPUT_NAME splinepace SUFFIX ".js")
+# One ES module with the wasm inside (base64), the core of the npm package (web/package): it
+# loads in node, in browsers and in bundlers without a separate .wasm to locate. Built for the
+# "web" environment only: Emscripten 3.1.6's node support reads __dirname, which an ES module in
+# node does not have, and with the wasm inside nothing needs node's file system (node has atob
+# and WebAssembly). The page bundles the package into one classic script (scripts/web).
+target_link_options(splinepace_web PRIVATE --bind -sSINGLE_FILE=1 -sMODULARIZE=1 -sEXPORT_ES6=1
+                    -sEXPORT_NAME=createSplinepaceCore -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web
+                    -sEXPORTED_RUNTIME_METHODS=FS -sINCOMING_MODULE_JS_API=print,printErr)
+set_target_properties(splinepace_web PROPERTIES OUTPUT_NAME splinepace-core SUFFIX ".js")

@@ -1,7 +1,8 @@
 // The splinepace page: the data points live here; every change runs the real `splinepace
-// sample` command (compiled to WebAssembly, splinepace.js) on them and draws what it returns.
-// Plain script (no modules): the page also works opened from disk.
-'use strict';
+// sample` command on them, through the npm package (web/package: the library compiled to
+// WebAssembly), and draws what it returns. scripts/web bundles this file with the package into
+// one classic script, so that the page also works opened from disk.
+import splinepace from 'splinepace';
 
 (() => {
   const $ = (id) => document.getElementById(id);
@@ -631,9 +632,10 @@
   // For tests and the console: the state and a way to wait for the module.
   window.splinepacePage = {
     state,
-    ready: createSplinepace().then((module) => {
-      state.module = module;
-      module.FS.mkdir('/work');
+    ready: splinepace().then((sp) => {
+      state.module = { FS: sp.fs, run: (args) => sp.command(args), readInput: (source) => sp.readInput(source),
+                       figureEightCsv: () => sp.figureEightCsv() };
+      sp.fs.mkdir('/work');
       wire();
       showOptions();
       loadFigureEight();
