@@ -119,7 +119,16 @@ export class Path {
         features = { names, columns: names.map((n) => numbers(`features.${n}`, v[n])) };
       },
       speed: (v) => {
-        if (typeof v === 'function') speed = v;
+        // A JavaScript throw must not cross the C++ frames (it would skip their destructors).
+        if (typeof v === 'function') {
+          speed = (point) => {
+            try {
+              return v(point);
+            } catch (e) {
+              return { thrown: String(e?.message ?? e) };
+            }
+          };
+        }
         else speedExpr = optionText('speed', v);
       },
     });

@@ -1,8 +1,9 @@
 // The splinepace page: the data points live here; every change runs the real `splinepace
-// sample` command on them, through the npm package (web/package: the library compiled to
-// WebAssembly), and draws what it returns. scripts/web bundles this file with the package into
-// one classic script, so that the page also works opened from disk.
-import splinepace from 'splinepace';
+// sample` command on them, through the npm package (its classic-script build,
+// splinepace.global.js: the library compiled to WebAssembly), and draws what it returns.
+// Plain script (no modules): the page also works opened from disk.
+/* global splinepace */
+'use strict';
 
 (() => {
   const $ = (id) => document.getElementById(id);

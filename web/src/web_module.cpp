@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <cmath>
+#include <new>
 #include <functional>
 #include <map>
 #include <memory>
@@ -127,6 +128,8 @@ val guarded(F&& f) {
   val result = val::object();
   try {
     result.set("value", f());
+  } catch (const std::bad_alloc&) {
+    result.set("error", std::string("out of memory (a WebAssembly module has at most 2 GiB): ask for fewer samples"));
   } catch (const std::exception& e) {
     result.set("error", std::string(e.what()));
   }
@@ -234,7 +237,9 @@ class JsPath {
           val point = val::object();
           point.set("s", p.s), point.set("S", p.S), point.set("K", p.K), point.set("kappa", p.kappa);
           point.set("x", p.x), point.set("y", p.y), point.set("z", p.z);
-          const val v = speed(point);
+          const val v = speed(point);  // the package's wrapper turns a throw into {thrown: message}
+          if (!v.isNumber() && !v.isNull() && !v.isUndefined() && v.typeOf().as<std::string>() == "object" && !v["thrown"].isUndefined())
+            fail("speed: the function threw at s = " + std::to_string(p.s) + ": " + v["thrown"].as<std::string>());
           if (!v.isNumber()) fail("speed: the function must return a number");
           return v.as<double>();
         };

@@ -7,7 +7,7 @@
 //    against an independent reference (reference.mjs) beside three's own chords;
 //  - a browser (Debian's chromium, playwright-core) loads the package as an ES module from a page
 //    and measures the accuracy table of the README: ours, three.js, GSAP-style chords and the
-//    browser's getPointAtLength on one SVG path.
+//    browser's getPointAtLength on one SVG path; and its classic-script build from a file:// page.
 // Usage (in the install folder): node --test package.test.mjs
 import { test, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -16,7 +16,7 @@ import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import splinepace, { Path, SplinepaceError } from 'splinepace';
 import { SplinepaceCurve } from 'splinepace/three';
 import * as THREE from 'three';
@@ -64,8 +64,9 @@ test('the package is installed and imported as a user would', () => {
   assert.equal(manifest.version, sp.version);
   assert.equal(manifest.type, 'module');
   assert.ok(fs.existsSync(path.join(here, 'node_modules/splinepace/LICENSE')));
-  // One JavaScript file holds the wasm: nothing else is fetched.
+  // The wasm is inside the JavaScript: nothing else is fetched.
   assert.deepEqual(fs.readdirSync(path.join(here, 'node_modules/splinepace')).filter((f) => f.endsWith('.wasm')), []);
+  assert.deepEqual(Object.keys(manifest.exports).sort(), ['.', './package.json', './splinepace.global.js', './three']);
 });
 
 test('the package README\'s example runs as printed', () => {
@@ -231,6 +232,13 @@ test('bad input and bad use are clear errors', () => {
   assert.throws(() => p.sample({ count: 5, alpha: 0.5 }), /belongs to the fit/);
   assert.throws(() => p.sample({ rule: 'positions', positions: 'file.txt' }), /numbers themselves/);
   assert.throws(() => p.sample({ count: 5, rule: 'speed', speed: () => 'fast' }), /must return a number/);
+  assert.throws(() => p.sample({ count: 5, rule: 'speed', speed: () => { throw new Error('no speed here'); } }),
+                /speed: the function threw at s = .*: no speed here/);
+  assert.throws(() => p.sample({ count: 5, rule: 'speed', speed: () => NaN }), SplinepaceError);
+  assert.throws(() => p.sample({ count: 5, rule: 'speed', speed: (q) => (q.s > 0.5 ? -1 : 1) }), SplinepaceError);
+  assert.throws(() => p.sample({ count: 4e8 }), /out of memory|samples/);
+  // The module still works after each of these.
+  assert.equal(p.sample({ count: 3 }).s.length, 3);
   p.delete();
   assert.throws(() => p.length, /deleted/);
   p.delete();  // twice is harmless
@@ -383,6 +391,19 @@ test('a page loads the package as an ES module; the accuracy table', { skip: !fs
     const ours = table.rows.find((r) => r.tool.startsWith('splinepace'));
     assert.ok(ours.relative <= 1e-12, `splinepace in the browser: ${ours.relative}`);
     for (const row of table.rows) assert.ok(Number.isFinite(row.px));
+
+    // From a file:// page, where a browser loads no ES module: the classic-script build.
+    await page.goto(pathToFileURL(path.join(here, 'global.html')).href);
+    await page.waitForFunction(() => window.result !== undefined);
+    const got = await page.evaluate(() => window.result);
+    assert.deepEqual(problems, []);
+    assert.equal(got.error, undefined);
+    assert.equal(got.version, sp.version);
+    const p = sp.fit([[0, 0], [3, 4], [6, 0]], { curve: 'catmull-rom' });
+    assert.equal(got.length, p.length);  // the same module, the same bits
+    assert.deepEqual(got.s, Array.from(p.sample({ count: 5, rule: 'ease', ease: 'ease-in-out' }).s));
+    assert.equal(got.thrown, '--count 1: need at least 2 samples (the first and the last)');
+    p.delete();
   } finally {
     await browser.close();
     server.close();
