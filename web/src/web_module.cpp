@@ -11,17 +11,16 @@
 
 #include <sys/stat.h>
 
+#include <cmath>
 #include <exception>
+#include <functional>
 #include <iostream>
+#include <map>
+#include <memory>
+#include <new>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <cmath>
-#include <new>
-#include <functional>
-#include <map>
-#include <memory>
 
 #include "figures.hpp"
 #include "run.hpp"
