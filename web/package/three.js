@@ -44,10 +44,12 @@ export class SplinepaceCurve extends Curve {
     return new SplinepaceCurve(sp.fit(points.map((p) => [p.x, p.y, p.z]), options), { vector: Vector3 });
   }
 
-  /** A curve on a path of the package (sp.fit or sp.svgPath); the curve owns it (dispose()). */
+  /** A curve on a path of the package (sp.fit or sp.svgPath); the curve owns it (dispose()).
+   *  Clones (three's clone()) share the path: dispose of it once, when none is used any more. */
   constructor(path, { vector } = {}) {
     super();
     this.type = 'SplinepaceCurve';
+    if (!path) return;  // three's clone(): copy() fills it in
     this.path = path;
     this.Vector = vector ?? (path.dimension === 3 ? Vector3 : Vector2);
     const knots = path.knots;

@@ -347,6 +347,9 @@ test('a 2D curve from Vector2 points gives Vector2', async () => {
   assert.ok(curve.getPoint(1).distanceTo(pts.at(-1)) === 0);
   assert.equal(curve.getLengths(10).length, 11);
   assert.equal(curve.getLengths(10).at(-1), curve.getLength());
+  const copy = curve.clone();  // three's clone(): a new curve on the same path
+  assert.ok(copy instanceof SplinepaceCurve);
+  assert.ok(copy.getPointAt(0.3).equals(curve.getPointAt(0.3)));
   // three's machinery on top of our curve: a tube geometry builds with finite numbers.
   const tube = new THREE.TubeGeometry(await SplinepaceCurve.fromPoints(walk(10, 3, 6).map((p) => new THREE.Vector3(...p))), 64, 0.1, 8);
   assert.ok(tube.attributes.position.array.every(Number.isFinite));
