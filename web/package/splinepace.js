@@ -60,6 +60,7 @@ function flatPoints(points, dimension) {
     if (dimension !== 2 && dimension !== 3) throw new SplinepaceError('points: a flat array needs {dimension: 2 or 3}');
     return { coords: Float64Array.from(points), dimension };
   }
+  if (Array.isArray(points) && points.length === 0) return { coords: new Float64Array(0), dimension: dimension ?? 2 };
   if (!Array.isArray(points) || !points.every(isPoint)) {
     throw new SplinepaceError('points must be an array of [x, y(, z)] or {x, y(, z)}, or a flat array with a dimension');
   }

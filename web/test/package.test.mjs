@@ -216,6 +216,9 @@ test('errors throw the command\'s one-line message', { skip: !nativeCli && 'SPLI
 test('bad input and bad use are clear errors', () => {
   const cases = [
     [() => sp.fit([[0, 0]]), /2 points|at least/],
+    [() => sp.fit([]), /2 points|at least/],
+    [() => sp.fit('0,0 1,1'), /points must be/],
+    [() => sp.fit([[0, 0], { x: 1 }]), /points\[1\]\.y is NaN/],
     [() => sp.fit([[0, 0], [1, NaN], [2, 0]]), /points\[1\]\.y is NaN/],
     [() => sp.fit([[0, 0], [1, 1, 1]]), /coordinates/],
     [() => sp.fit([0, 0, 1, 1]), /dimension/],
