@@ -82,12 +82,11 @@ function numbers(name, values) {
 
 /** A fitted curve with its exact arc-length table. Call delete() when done (wasm memory). */
 export class Path {
-  #core;
   #handle;
   #knots;
 
-  constructor(core, handle) {
-    this.#core = core;
+  /** Made by Splinepace.fit() and svgPath(). */
+  constructor(handle) {
     this.#handle = handle;
   }
 
@@ -129,8 +128,9 @@ export class Path {
               return { thrown: String(e?.message ?? e) };
             }
           };
+        } else {
+          speedExpr = optionText('speed', v);
         }
-        else speedExpr = optionText('speed', v);
       },
     });
     if (speedExpr !== undefined) pairs.push(['speed-expr', speedExpr]);
@@ -182,13 +182,13 @@ export class Splinepace {
       tcb: (v) => (tcb = Float64Array.from(Array.from(v).flatMap((row) => Array.from(row)))),
     });
     const flat = flatPoints(points, dimension);
-    return new Path(this.#core, unwrap(this.#core.fit(flat.coords, flat.dimension, pairs, tcb)));
+    return new Path(unwrap(this.#core.fit(flat.coords, flat.dimension, pairs, tcb)));
   }
 
   /** A path from SVG path data (M L H V C S Q T A Z), with the curve options ({subpath}). */
   svgPath(d, options = {}) {
     if (typeof d !== 'string') throw new SplinepaceError('svgPath: expected the path data as a string');
-    return new Path(this.#core, unwrap(this.#core.svgPath([['svg-path', d], ...optionPairs(options)])));
+    return new Path(unwrap(this.#core.svgPath([['svg-path', d], ...optionPairs(options)])));
   }
 
   /** The options of fit() and sample(): [{name, value, group, help}], as the command lists them. */
