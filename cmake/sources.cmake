@@ -3,7 +3,7 @@
 set(SPLINEPACE_CORE_SOURCES
   src/arc_length.cpp src/cubic_spline.cpp src/curvature_rule.cpp src/easing.cpp src/fast_placement.cpp
   src/implicit.cpp src/input_data.cpp src/interpolants.cpp src/large_allocator.cpp src/measures.cpp src/motion.cpp src/paper_method.cpp
-  src/path_integral.cpp src/placement.cpp src/rules.cpp src/frames.cpp src/kernels/dispatch.cpp src/kernels/kernels_baseline.cpp)
+  src/path_integral.cpp src/placement.cpp src/rules.cpp src/frames.cpp src/time_optimal.cpp src/kernels/dispatch.cpp src/kernels/kernels_baseline.cpp)
 # The hot loops once more for each x86-64 target chosen at run time (src/kernels/).
 set(SPLINEPACE_X86_KERNEL_SOURCES src/kernels/kernels_avx2.cpp src/kernels/kernels_avx512.cpp)
 set(SPLINEPACE_EXPR_SOURCES expr/src/expression.cpp expr/src/speed_expression.cpp)

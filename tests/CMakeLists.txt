@@ -25,6 +25,7 @@ add_executable(splinepace_tests
   frames_test.cpp
   frames_job_test.cpp
   rules_test.cpp
+  time_optimal_test.cpp
   vec_test.cpp)
 target_link_libraries(splinepace_tests PRIVATE splinepace splinepace_job splinepace_io splinepace_expr GTest::gtest GTest::gmock GTest::gtest_main
                                                splinepace_warnings)
@@ -33,7 +34,7 @@ target_compile_definitions(splinepace_tests PRIVATE SPLINEPACE_EXAMPLES_DIR="${P
 gtest_discover_tests(splinepace_tests DISCOVERY_TIMEOUT 60)
 
 if(SPLINEPACE_BUILD_CLI)
-  add_executable(splinepace_cli_tests cli_test.cpp hostile_test.cpp first_hour_test.cpp many_cli_test.cpp)
+  add_executable(splinepace_cli_tests cli_test.cpp hostile_test.cpp first_hour_test.cpp many_cli_test.cpp limits_cli_test.cpp)
   target_link_libraries(splinepace_cli_tests PRIVATE splinepace_io nlohmann_json::nlohmann_json GTest::gtest GTest::gmock
                                                      GTest::gtest_main splinepace_warnings)
   find_program(SPLINEPACE_XMLLINT xmllint)

@@ -27,6 +27,7 @@ struct Motion {
   std::vector<double> fraction;  ///< q_k
   std::vector<double> rate;      ///< dq/dtheta at sample k; empty when the rule does not define it
   std::vector<double> rate2;     ///< d2q/dtheta2 at sample k; empty likewise
+  std::vector<double> time;      ///< seconds at sample k, for rules with their own clock (empty: theta_k x duration)
 
   std::size_t size() const { return fraction.size(); }
   bool has_rates() const { return !rate.empty(); }

@@ -44,8 +44,8 @@ inline constexpr Choices<CurvatureQuantity, 2> quantities{
     {{"K", CurvatureQuantity::K}, {"kappa", CurvatureQuantity::kappa}}};
 inline constexpr Choices<CurvatureMeasure, 2> measures{
     {{"length", CurvatureMeasure::length}, {"dt", CurvatureMeasure::parameter}}};
-inline constexpr std::array<const char*, 7> rules{"uniform", "accel", "ease", "speed", "curvature", "increments",
-                                                  "positions"};
+inline constexpr std::array<const char*, 8> rules{"uniform", "accel", "ease", "speed", "curvature", "increments",
+                                                   "positions", "limits"};
 
 template <class E, std::size_t N>
 const char* name_of(const Choices<E, N>& choices, E value) {

@@ -169,6 +169,7 @@ Rule rule_of(const Given& g, const OptionInputs& inputs) {
   only("ease", "ease");
   only("speed-expr", "speed");
   only("features", "speed");
+  for (const char* o : {"v-max", "a-max", "a-normal", "axis-v-max", "axis-a-max", "v-start", "v-end"}) only(o, "limits");
   only("curv-measure", "curvature");
   only("measure", "curvature");
   only("floor", "curvature");
@@ -208,6 +209,30 @@ Rule rule_of(const Given& g, const OptionInputs& inputs) {
     IncrementsRule r;
     if (file) r.values = inputs.numbers(*file);
     else r.expression = *expr;
+    return r;
+  }
+  if (rule == "limits") {
+    LimitsRule r;
+    const auto v = number(g, "v-max");
+    if (!v) usage_error("--rule limits needs --v-max V and an acceleration limit (--a-max or --axis-a-max)");
+    r.limits.v_max = *v;
+    r.limits.a_max = number(g, "a-max");
+    r.limits.a_normal = number(g, "a-normal");
+    r.limits.axis_v_max = number_list(g, "axis-v-max");
+    r.limits.axis_a_max = number_list(g, "axis-a-max");
+    r.limits.v_start = number(g, "v-start").value_or(0.0);
+    r.limits.v_end = number(g, "v-end").value_or(0.0);
+    if (!r.limits.a_max && r.limits.axis_a_max.empty())
+      usage_error("--rule limits needs an acceleration limit: --a-max A or --axis-a-max X,Y[,Z]");
+    for (const auto& [name, value] :
+         {std::pair{"v-max", std::optional<double>(r.limits.v_max)}, std::pair{"a-max", r.limits.a_max},
+          std::pair{"a-normal", r.limits.a_normal}})
+      if (value && !(*value > 0.0)) usage_error(std::string("--") + name + " " + short_number(*value) + " must be > 0");
+    for (const auto& [name, list] : {std::pair{"axis-v-max", &r.limits.axis_v_max}, std::pair{"axis-a-max", &r.limits.axis_a_max}})
+      for (const double x : *list)
+        if (!(x > 0.0)) usage_error(std::string("--") + name + ": every limit must be > 0 (got " + short_number(x) + ")");
+    for (const auto& [name, value] : {std::pair{"v-start", r.limits.v_start}, std::pair{"v-end", r.limits.v_end}})
+      if (!(value >= 0.0)) usage_error(std::string("--") + name + " " + short_number(value) + " must be >= 0");
     return r;
   }
   const std::string* file = find(g, "positions");
@@ -347,13 +372,20 @@ const std::vector<OptionInfo>& sample_options() {
          "many paths: the CSV column (long format: ID,x,y[,z], a path's rows together) or NDJSON key that holds each "
          "path's id; the output gains it as its first column"},
         {"rule", "NAME", group_rule,
-         "uniform (constant speed, default), accel, ease, speed, curvature, increments, positions"},
+         "uniform (constant speed, default), accel, ease, speed, curvature, increments, positions, limits"},
         {"count", "M", group_rule,
          "samples M, first and last included (2..10^9); or --spacing, a rule file, --duration with --fps"},
         {"spacing", "D", group_rule,
          "a sample every D units of arc length from P_1 (constant speed), the last at P_n: the last interval "
          "shorter, or with --spacing-fit D adjusted to divide the path evenly"},
         {"spacing-fit", "", group_rule, "with --spacing: adjust D so that the path divides into equal intervals"},
+        {"v-max", "V", group_rule, "limits: the largest speed (length units per second)"},
+        {"a-max", "A", group_rule, "limits: the largest tangential acceleration"},
+        {"a-normal", "A", group_rule, "limits: the largest normal (centripetal) acceleration v^2 kappa (default --a-max)"},
+        {"axis-v-max", "X,Y[,Z]", group_rule, "limits: the largest velocity along each axis"},
+        {"axis-a-max", "X,Y[,Z]", group_rule, "limits: the largest acceleration along each axis"},
+        {"v-start", "V", group_rule, "limits: the speed at the start (default 0)"},
+        {"v-end", "V", group_rule, "limits: the speed at the end (default 0)"},
         {"v0", "V", group_rule, "accel: speed at the start (relative units, default 0)"},
         {"v1", "V", group_rule, "accel: speed at the end (relative units, default 1)"},
         {"ease", "NAME", group_rule,

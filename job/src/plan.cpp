@@ -69,6 +69,16 @@ Plan make_plan(const SampleSpec& spec) {
     return plan;  // the count and the time axis come with the path (timing_on)
   }
   if (spec.spacing_fit) usage_error("--spacing-fit adjusts --spacing: give --spacing D");
+  if (std::holds_alternative<LimitsRule>(spec.rule)) {
+    if (spec.duration)
+      usage_error("--duration is what the limits rule finds (the traversal time): give --fps F or --count M");
+    if (!spec.fps == !spec.count)
+      usage_error("--rule limits takes one of --fps F (a sample every 1/F s, the last at the end) and --count M "
+                  "(evenly over the traversal time)");
+    if (spec.fps && !(*spec.fps > 0.0)) usage_error("--fps " + short_number(*spec.fps) + " must be > 0");
+    if (spec.method.method == Method::paper) usage_error("--rule limits is placed by --method exact or fast");
+    return plan;  // the count and the time axis come with the path's profile (the sampler)
+  }
   Timing& t = plan.timing;
   t.count = sample_count(spec);
   if (spec.duration) t.duration = *spec.duration;
@@ -99,7 +109,9 @@ Motion build_motion(const SampleSpec& spec, const Plan& plan, const Timing& timi
   return std::visit(
       [&](const auto& r) -> Motion {
         using R = std::decay_t<decltype(r)>;
-        if constexpr (std::is_same_v<R, UniformRule>) {
+        if constexpr (std::is_same_v<R, LimitsRule>) {
+          throw Error(ErrorCode::invalid_argument, "the limits rule's motion comes from its profile (the sampler)");
+        } else if constexpr (std::is_same_v<R, UniformRule>) {
           if (timing.spacing <= 0.0) return uniform_motion(m);
           // --spacing: the samples' places as fractions of the path, at constant speed.
           Motion spaced;
@@ -150,6 +162,16 @@ nlohmann::json rule_summary(const SampleSpec& spec, const Plan& plan) {
     j["against"] = names::name_of(names::measures, r->options.measure);
     j["floor"] = r->options.floor;
     j["axis"] = r->polyline_axis.value_or(spec.method.method == Method::paper) ? "polyline" : "exact";
+  }
+  if (const auto* r = std::get_if<LimitsRule>(&spec.rule)) {
+    const MachineLimits& m = r->limits;
+    j["v_max"] = m.v_max;
+    if (m.a_max) j["a_max"] = *m.a_max;
+    if (m.a_normal) j["a_normal"] = *m.a_normal;
+    if (!m.axis_v_max.empty()) j["axis_v_max"] = m.axis_v_max;
+    if (!m.axis_a_max.empty()) j["axis_a_max"] = m.axis_a_max;
+    j["v_start"] = m.v_start;
+    j["v_end"] = m.v_end;
   }
   if (plan.file) j["file"] = plan.file->source;
   return j;
@@ -217,6 +239,39 @@ Timing timing_on(const SampleSpec& spec, const Plan& plan, double travelled) {
   return timing;
 }
 
+
+std::size_t limits_count(double duration, double fps) {
+  const double frames = std::ceil(duration * fps);
+  if (!(frames < 999999998.0)) usage_error("--fps gives more than 10^9 samples over the traversal time");
+  auto k = static_cast<std::size_t>(frames);
+  while (k > 1 && static_cast<double>(k - 1) / fps >= duration) --k;  // the times before T, then T
+  return std::max<std::size_t>(k, 1) + 1;
+}
+
+template <int D>
+Motion limits_motion(const TimeOptimalProfile<D>& profile, const Timing& timing) {
+  const std::size_t m = timing.count;
+  const double T = profile.duration(), travelled = profile.travelled();
+  Motion out;
+  out.fraction.resize(m);
+  out.rate.resize(m);
+  out.rate2.resize(m);
+  out.time.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const double t = k + 1 == m ? T
+                     : timing.fps_grid ? std::min(T, static_cast<double>(k) / *timing.fps)
+                                            : T * static_cast<double>(k) / static_cast<double>(m - 1);
+    const auto state = profile.at(t);
+    out.time[k] = t;
+    out.fraction[k] = k + 1 == m ? 1.0 : std::min(1.0, state.s / travelled);
+    out.rate[k] = state.speed * T / travelled;
+    out.rate2[k] = state.accel * T * T / travelled;
+  }
+  return out;
+}
+
+template Motion limits_motion<2>(const TimeOptimalProfile<2>&, const Timing&);
+template Motion limits_motion<3>(const TimeOptimalProfile<3>&, const Timing&);
 
 template Motion build_motion<2>(const SampleSpec&, const Plan&, const Timing&, const Fitted<2>&);
 template Motion build_motion<3>(const SampleSpec&, const Plan&, const Timing&, const Fitted<3>&);

@@ -16,6 +16,7 @@
 #include "splinepace/job/path.hpp"
 #include "splinepace/job/sample_spec.hpp"
 #include "splinepace/motion.hpp"
+#include "splinepace/time_optimal.hpp"
 
 namespace splinepace::job {
 
@@ -26,6 +27,8 @@ struct Timing {
   std::optional<double> fps;
   /// --spacing: the arc length between samples (0: --count's equal parts).
   double spacing = 0.0;
+  /// The limits rule with --fps: samples at k / fps before the duration, then at the duration.
+  bool fps_grid = false;
 };
 
 /// The rule's inputs, checked, and the timing where it does not need the path. An expression
@@ -50,6 +53,16 @@ Timing timing_on(const SampleSpec& spec, const Plan& plan, double travelled);
 /// them) on the fitted path.
 template <int D>
 Motion build_motion(const SampleSpec& spec, const Plan& plan, const Timing& timing, const Fitted<D>& f);
+
+/// The limits rule's samples at --fps F over a traversal of T seconds: the times k/F before T,
+/// then T (the last interval may be shorter).
+/// @throws Error (invalid_argument) for more than 10^9 samples.
+std::size_t limits_count(double duration, double fps);
+
+/// The limits rule's motion: samples at the times of `timing` (--fps, or --count M evenly over
+/// T), with the profile's speed and acceleration as the rates and the times themselves.
+template <int D>
+Motion limits_motion(const TimeOptimalProfile<D>& profile, const Timing& timing);
 
 /// The rule file of the increments or positions rule, if it has one.
 const NumberColumn* rule_file(const Rule& rule);

@@ -42,7 +42,8 @@ const char* rule_name(const Rule& rule) { return names::rules[rule.index()]; }
 
 bool defined_in_time(const Rule& rule) {
   return std::holds_alternative<UniformRule>(rule) || std::holds_alternative<AccelRule>(rule) ||
-         std::holds_alternative<EaseRule>(rule) || std::holds_alternative<SpeedRule>(rule);
+         std::holds_alternative<EaseRule>(rule) || std::holds_alternative<SpeedRule>(rule) ||
+         std::holds_alternative<LimitsRule>(rule);
 }
 
 const char* method_name(Method m) { return names::name_of(names::methods, m); }
@@ -115,12 +116,20 @@ nlohmann::json run_planned(const SampleSpec& spec, const Plan& plan, const Path&
 }  // namespace
 
 std::size_t sample_count(const SampleSpec& spec, const Path& path) {
+  if (const auto* r = std::get_if<LimitsRule>(&spec.rule); r && !spec.count) {
+    const double T = path.visit([&](const auto& f) { return TimeOptimalProfile(f.table, r->limits, spec.laps).duration(); });
+    return limits_count(T, *spec.fps);
+  }
   if (!spec.spacing) return sample_count(spec);
   return timing_on(spec, make_plan(spec), path.length() * static_cast<double>(spec.laps)).count;
 }
 
 std::size_t sample_count(const SampleSpec& spec) {
   if (spec.spacing) usage_error("--spacing gives the count with the path: job::sample_count(spec, path)");
+  if (std::holds_alternative<LimitsRule>(spec.rule)) {
+    if (spec.count) return *spec.count;
+    usage_error("--rule limits with --fps gives the count with the path: job::sample_count(spec, path)");
+  }
   std::optional<std::size_t> count;
   std::string source;
   const auto agree = [&](std::size_t m, const std::string& from) {

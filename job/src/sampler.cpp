@@ -127,10 +127,42 @@ void Scratch<D>::reserve(std::size_t n) {
 
 // ---- the exact and fast methods --------------------------------------------------------------
 
+namespace {
+
+/// The limits rule's profile on the path (none for the other rules).
+template <int D>
+std::optional<TimeOptimalProfile<D>> limits_profile(const SampleSpec& spec, const Fitted<D>& f) {
+  const auto* r = std::get_if<LimitsRule>(&spec.rule);
+  if (!r) return std::nullopt;
+  if (spec.laps > 1 && !f.spline.closed()) usage_error("--laps needs a closed path (--end periodic)");
+  return TimeOptimalProfile<D>(f.table, r->limits, spec.laps);
+}
+
+/// The limits rule's count and time axis from its profile: --fps F or --count M over T.
+template <int D>
+Timing limits_timing(const SampleSpec& spec, const Timing& given, const std::optional<TimeOptimalProfile<D>>& profile) {
+  if (!profile) return given;
+  Timing t;
+  const double T = profile->duration();
+  t.duration = T;
+  if (spec.count) {
+    t.count = *spec.count;
+    t.fps = static_cast<double>(t.count - 1) / T;
+  } else {
+    t.count = limits_count(T, *spec.fps);
+    t.fps = *spec.fps;
+    t.fps_grid = true;
+  }
+  return t;
+}
+
+}  // namespace
+
 template <int D>
 WalkSampler<D>::WalkSampler(const SampleSpec& spec, const Plan& plan, const Timing& timing, const Fitted<D>& f)
     : spec_(spec),
-      timing_(timing),
+      profile_(limits_profile(spec, f)),
+      timing_(limits_timing(spec, timing, profile_)),
       f_(f),
       laps_(spec.laps),
       length_(f.table.path_length()),
@@ -142,7 +174,8 @@ WalkSampler<D>::WalkSampler(const SampleSpec& spec, const Plan& plan, const Timi
       closed_(f.spline.closed()) {
   if (laps_ > 1 && !closed_) usage_error("--laps needs a closed path (--end periodic)");
   const auto t0 = Clock::now();
-  if (!stream_) motion_ = build_motion(spec, plan, timing, f);
+  if (profile_) motion_ = limits_motion(*profile_, timing_);
+  else if (!stream_) motion_ = build_motion(spec, plan, timing, f);
   for (std::size_t k = 0; k < motion_.size(); ++k)  // off-path targets fail before any output
     (void)locate_target(motion_.fraction[k], k, count(), laps_, length_, closed_);
   rule_ms_ = ms_since(t0);
@@ -226,7 +259,9 @@ void WalkSampler<D>::add_extras(std::size_t k, const Placement& p, Sample<D>& s,
   }
   if (!timing_.duration) return;
   const double duration = *timing_.duration, count_1 = static_cast<double>(count() - 1);
-  x.time = timing_.spacing > 0.0 ? duration * fraction(k - 1) : duration * (static_cast<double>(k - 1) / count_1);
+  x.time = !motion_.time.empty()  ? motion_.time[k - 1]
+           : timing_.spacing > 0.0 ? duration * fraction(k - 1)
+                                   : duration * (static_cast<double>(k - 1) / count_1);
   if (stream_) {
     x.speed = travelled_ / duration;
     x.accel = 0.0;
@@ -340,6 +375,31 @@ void WalkSampler<D>::summarize(nlohmann::json& j, double measured) const {
                  {"estimated_error_bound_rel_step", inverse_->error_bound() / step_},
                  {"pieces", inverse_->piece_count()},
                  {"build_ms", fast_build_ms_}};
+  if (profile_) {
+    const TimeOptimalProfile<D>& p = *profile_;
+    const auto peaks = p.peaks();
+    const auto peak = [](const LimitPeak& k) { return nlohmann::json{{"value", k.value}, {"s", k.s}}; };
+    nlohmann::json axis_v = nlohmann::json::array(), axis_a = nlohmann::json::array(), switches = nlohmann::json::array();
+    for (const LimitPeak& k : peaks.axis_v) axis_v.push_back(peak(k));
+    for (const LimitPeak& k : peaks.axis_a) axis_a.push_back(peak(k));
+    for (const SwitchPoint& w : p.switch_points()) {
+      nlohmann::json e{{"s", w.s}, {"limit", limit_name(w.limit)}};
+      if (w.axis >= 0) e["axis"] = w.axis + 1;
+      switches.push_back(e);
+    }
+    const double T = p.duration();
+    nlohmann::json l{{"traversal_time", T},
+                     {"optimum_lower_bound", p.lower_bound()},
+                     {"optimality_gap_rel", (T - p.lower_bound()) / T},
+                     {"intervals", p.interval_count()},
+                     {"pieces", p.pieces().size()},
+                     {"peaks", {{"speed", peak(peaks.speed)}, {"accel", peak(peaks.accel)}, {"a_normal", peak(peaks.a_normal)}}},
+                     {"switch_points", switches}};
+    if (!axis_v.empty()) l["peaks"]["axis_v"] = axis_v;
+    if (!axis_a.empty()) l["peaks"]["axis_a"] = axis_a;
+    if (timing_.fps_grid && count() >= 2) l["last_interval"] = T - motion_.time[count() - 2];
+    j["limits"] = l;
+  }
   j["count"] = count();
   j["length"] = length_;
   if (laps_ > 1) j["laps"] = laps_;

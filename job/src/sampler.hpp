@@ -100,6 +100,7 @@ class WalkSampler {
   void add_frame(Scratch<D>& sc, const Sample<D>& s, double within, Extras<D>& x) const;
 
   const SampleSpec& spec_;
+  const std::optional<TimeOptimalProfile<D>> profile_;  // the limits rule's
   const Timing timing_;
   const Fitted<D>& f_;
   const std::size_t laps_;

@@ -155,6 +155,11 @@ SAMPLE_CASES = [
     ["--in", "@helix", "--count", "200", "--frame", "frenet", "--method", "fast"],
     ["--in", "@helix", "--count", "200", "--frame", "rmf", "--up", "1,0,0", "--threads", "2"],
     ["--in", "@closed", "--end", "periodic", "--count", "50", "--frame", "rmf"],
+    ["--in", "@fig8", "--rule", "limits", "--v-max", "2", "--a-max", "0.05", "--a-normal", "0.01", "--fps", "10"],
+    ["--in", "@helix", "--rule", "limits", "--v-max", "1", "--a-max", "0.5", "--axis-v-max", "0.8,0.8,0.5",
+     "--v-start", "0.2", "--count", "120", "--method", "fast"],
+    ["--in", "@closed", "--end", "periodic", "--rule", "limits", "--v-max", "1", "--a-max", "0.5", "--laps", "2",
+     "--fps", "20"],
 ]
 
 ERROR_CASES = [
@@ -181,6 +186,11 @@ ERROR_CASES = [
     ["--in", "@helix", "--count", "5", "--frame", "rmf", "--axes", "x:forward,x:up"],
     ["--in", "@helix", "--count", "5", "--frame-vectors"],
     ["--in", "@fig8", "--count", "5", "--frame", "rmf", "--frame-vectors"],
+    ["--in", "@fig8", "--rule", "limits", "--v-max", "0", "--a-max", "1", "--fps", "10"],
+    ["--in", "@fig8", "--rule", "limits", "--v-max", "1", "--fps", "10"],
+    ["--in", "@fig8", "--rule", "limits", "--v-max", "1", "--a-max", "1", "--duration", "3", "--fps", "10"],
+    ["--in", "@fig8", "--rule", "limits", "--v-max", "1", "--a-max", "1", "--v-start", "2", "--fps", "10"],
+    ["--in", "@fig8", "--count", "5", "--v-max", "1"],
 ]
 
 

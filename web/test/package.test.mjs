@@ -143,6 +143,8 @@ const parityCases = [
   [walk3, { curve: 'catmull-rom' }, { count: 250, method: 'fast', tolerance: 1e-8 }],
   [walk3, { end: 'not-a-knot' }, { count: 128, frame: 'rmf', frameVectors: true, rollExpr: '30*s' }],
   [walk3, {}, { count: 77, rule: 'speed', speedExpr: '1 + z*z', duration: 3 }],
+  [walk2, {}, { rule: 'limits', vMax: 2, aMax: 1, aNormal: 0.8, fps: 30 }],
+  [walk3, { curve: 'catmull-rom' }, { rule: 'limits', vMax: 1.5, aMax: 0.7, axisVMax: [1, 1, 0.6], count: 150, method: 'fast' }],
 ];
 
 /** How far the paper's method moves its samples (fraction of the length) when the points move by

@@ -18,6 +18,7 @@
 #include "splinepace/input_data.hpp"
 #include "splinepace/job/columns.hpp"
 #include "splinepace/paper_method.hpp"
+#include "splinepace/time_optimal.hpp"
 
 namespace splinepace::job {
 
@@ -86,11 +87,17 @@ struct IncrementsRule {
 struct PositionsRule {
   NumberColumn values;
 };
-using Rule = std::variant<UniformRule, AccelRule, EaseRule, SpeedRule, CurvatureRule, IncrementsRule, PositionsRule>;
+/// The fastest motion within a machine's limits (time_optimal.hpp), sampled at --fps (times
+/// (k - 1)/F before the traversal time T, then T) or --count M (evenly over T).
+struct LimitsRule {
+  MachineLimits limits;
+};
+using Rule =
+    std::variant<UniformRule, AccelRule, EaseRule, SpeedRule, CurvatureRule, IncrementsRule, PositionsRule, LimitsRule>;
 
 /// The rule's name as the command spells it (--rule NAME).
 const char* rule_name(const Rule& rule);
-/// True for the rules defined in time (uniform, accel, ease, speed).
+/// True for the rules defined in time (uniform, accel, ease, speed, limits).
 bool defined_in_time(const Rule& rule);
 
 enum class Method { exact, paper, fast };

@@ -1,0 +1,120 @@
+// The fastest motion along a path that keeps within a machine's limits: speed, tangential and
+// normal (centripetal) acceleration, and per-axis velocity and acceleration, with given start and
+// end speeds (CNC feeds, robot paths, camera moves).
+//
+// In the phase plane (s, x = v^2) a motion is feasible when x stays under the limit curve (the
+// velocity-type limits: v <= V, v^2 kappa <= AN, |v T_i| <= X_i, |v^2 c_i| <= A_i with c the
+// curvature vector d^2p/ds^2) and its slope keeps the acceleration limits (x' = 2 a_t,
+// |a_t| <= A, |a_t T_i + v^2 c_i| <= A_i). The path is cut into intervals; on each, interval
+// arithmetic on the cubic bounds kappa, |T_i| and |c_i| from above and below, which gives two
+// problems with a constant cap and a constant symmetric slope bound per interval:
+//   - the conservative one (caps and slopes from the upper bounds of the geometry): its optimum
+//     is feasible for the path itself, so every limit holds at every instant, not only at
+//     samples; it is the profile we use, and its time T is an upper bound of the optimum;
+//   - the relaxed one (from the lower bounds): every feasible motion of the path is feasible
+//     for it, so its time is a lower bound of the optimum.
+// Each problem with piecewise-constant bounds is solved exactly: the largest x under the caps
+// whose slope keeps the bounds is the minimum of the forward curve (accelerate at the bound from
+// the start speed, cruise under the caps) and the backward one (from the end speed), x linear
+// in s on each piece, so a piece has constant tangential acceleration and its time and inverse
+// are closed forms. Intervals where the two times differ most are halved until the gap between
+// them is below the tolerance: T is then within that relative distance of the true optimum
+// (proven, up to rounding, which the bounds are padded against).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "splinepace/arc_length.hpp"
+
+namespace splinepace {
+
+/// The limits of a machine. Every limit given must be > 0 and finite; v_max and one acceleration
+/// limit (a_max or axis_a_max) are needed.
+struct MachineLimits {
+  double v_max = 0.0;                 ///< |v| <= v_max
+  std::optional<double> a_max;        ///< |tangential acceleration| <= a_max
+  std::optional<double> a_normal;     ///< v^2 kappa <= a_normal (default: a_max; +inf: no limit)
+  std::vector<double> axis_v_max;     ///< |v T_i| <= axis_v_max[i] (empty, or one per axis)
+  std::vector<double> axis_a_max;     ///< |a_t T_i + v^2 c_i| <= axis_a_max[i] (empty, or one per axis)
+  double v_start = 0.0, v_end = 0.0;  ///< speeds at the start and the end (>= 0)
+  /// Stop refining when (T - lower bound) / T is below this.
+  double gap_tolerance = 1e-6;
+  /// At most this many intervals (then the gap reached is reported as it is): about 10 s here.
+  std::size_t max_intervals = std::size_t{1} << 20;
+};
+
+/// Which limit sets the cap or the slope of an interval.
+enum class LimitKind { v_max, a_max, a_normal, axis_v, axis_a, stop, start, end };
+const char* limit_name(LimitKind kind);
+
+/// A piece of the profile: from arc length s0 to s1 (of the travelled distance, laps included),
+/// x = v^2 linear from x0 to x1, entered at time t0.
+struct ProfilePiece {
+  double s0, s1, x0, x1, t0;
+  double slope;     ///< dx/ds (twice the tangential acceleration), exactly the limit's
+  LimitKind limit;  ///< what holds the motion on this piece (a cap, or the slope's limit)
+  int axis = -1;    ///< the axis, for axis_v and axis_a
+};
+
+/// Where a different limit takes over, along the travelled distance.
+struct SwitchPoint {
+  double s;
+  LimitKind limit;
+  int axis = -1;
+};
+
+/// The largest value a quantity reaches on the profile, and where (arc length travelled).
+struct LimitPeak {
+  double value = 0.0, s = 0.0;
+};
+
+template <int D>
+class TimeOptimalProfile {
+ public:
+  /// The profile over `laps` times the path (laps > 1 needs a closed path: the motion starts and
+  /// ends at P_1 with the start and end speeds, at full speed through the seams in between).
+  /// @throws Error (invalid_argument) for a missing or bad limit, a closed-path mismatch;
+  ///         (computation_failed) for a start or end speed above the limit curve, or a stretch
+  ///         where the limits allow no motion (naming the arc length and the limit).
+  TimeOptimalProfile(const ArcLengthTable<D>& table, const MachineLimits& limits, std::size_t laps = 1);
+
+  /// Traversal time of the profile (an upper bound of the optimum) and the proven lower bound.
+  double duration() const { return duration_; }
+  double lower_bound() const { return lower_bound_; }
+  double travelled() const { return travelled_; }
+  std::size_t interval_count() const { return intervals_; }
+
+  struct State {
+    double s;      ///< arc length travelled
+    double speed;  ///< v
+    double accel;  ///< tangential acceleration
+  };
+  /// The state at time t in [0, duration()].
+  /// @throws Error (invalid_argument) for t outside.
+  State at(double t) const;
+
+  const std::vector<ProfilePiece>& pieces() const { return pieces_; }
+  std::vector<SwitchPoint> switch_points() const;
+
+  /// Largest values the profile reaches: speed, |tangential acceleration|, normal acceleration,
+  /// and per axis |velocity| and |acceleration| (measured at each piece's ends and middle with
+  /// the path's own geometry; the bounds hold everywhere by construction).
+  struct Peaks {
+    LimitPeak speed, accel, a_normal;
+    std::vector<LimitPeak> axis_v, axis_a;
+  };
+  Peaks peaks() const;
+
+ private:
+  const ArcLengthTable<D>* table_;
+  MachineLimits limits_;
+  std::size_t laps_;
+  double travelled_ = 0.0, duration_ = 0.0, lower_bound_ = 0.0;
+  std::size_t intervals_ = 0;
+  std::vector<ProfilePiece> pieces_;
+};
+
+}  // namespace splinepace

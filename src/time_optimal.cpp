@@ -1,0 +1,743 @@
+#include "splinepace/time_optimal.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "splinepace/error.hpp"
+
+namespace splinepace {
+
+const char* limit_name(LimitKind kind) {
+  switch (kind) {
+    case LimitKind::v_max: return "v-max";
+    case LimitKind::a_max: return "a-max";
+    case LimitKind::a_normal: return "a-normal";
+    case LimitKind::axis_v: return "axis-v-max";
+    case LimitKind::axis_a: return "axis-a-max";
+    case LimitKind::stop: return "stop";
+    case LimitKind::start: return "v-start";
+    case LimitKind::end: return "v-end";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+[[noreturn]] void bad(const std::string& what) { throw Error(ErrorCode::invalid_argument, what); }
+[[noreturn]] void infeasible(const std::string& what) { throw Error(ErrorCode::computation_failed, what); }
+
+/// A closed interval of reals, for bounds of the geometry over a piece of a segment. Without
+/// directed rounding each operation may be off by an ulp: the results are padded (pad()).
+struct Iv {
+  double lo, hi;
+};
+Iv point(double v) { return {v, v}; }
+Iv operator+(Iv a, Iv b) { return {a.lo + b.lo, a.hi + b.hi}; }
+Iv operator-(Iv a, Iv b) { return {a.lo - b.hi, a.hi - b.lo}; }
+Iv operator*(Iv a, Iv b) {
+  const double p[] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+  return {*std::min_element(p, p + 4), *std::max_element(p, p + 4)};
+}
+Iv operator*(double k, Iv a) { return k >= 0 ? Iv{k * a.lo, k * a.hi} : Iv{k * a.hi, k * a.lo}; }
+Iv sq(Iv a) {
+  if (a.lo >= 0) return {a.lo * a.lo, a.hi * a.hi};
+  if (a.hi <= 0) return {a.hi * a.hi, a.lo * a.lo};
+  return {0.0, std::max(a.lo * a.lo, a.hi * a.hi)};
+}
+Iv magnitude(Iv a) {  // |a|
+  if (a.lo >= 0) return a;
+  if (a.hi <= 0) return {-a.hi, -a.lo};
+  return {0.0, std::max(-a.lo, a.hi)};
+}
+Iv root(Iv a) { return {std::sqrt(std::max(0.0, a.lo)), std::sqrt(std::max(0.0, a.hi))}; }
+/// a / b for b > 0 (b.lo may be 0: the upper end is then infinite).
+Iv over(Iv a, Iv b) {
+  const Iv inv{1.0 / b.hi, b.lo > 0 ? 1.0 / b.lo : kInf};
+  if (inv.hi == kInf) {
+    if (a.lo >= 0) return {a.lo * inv.lo, a.hi > 0 ? kInf : 0.0};
+    return {-kInf, kInf};
+  }
+  return a * inv;
+}
+/// Outward by 1e-12 relative (and 1e-300 absolute): more than the rounding of the few dozen
+/// operations that make a bound.
+Iv pad(Iv a) {
+  const auto down = [](double v) { return v - std::fabs(v) * 1e-12 - 1e-300; };
+  const auto up = [](double v) { return v + std::fabs(v) * 1e-12 + 1e-300; };
+  return {down(a.lo), up(a.hi)};
+}
+
+/// Bounds of the geometry over the parameters [t0, t1] of a segment: kappa, and per axis |T_i|
+/// and |c_i| (c = d^2 p / ds^2, the curvature vector), each from below and from above.
+template <int D>
+struct Geometry {
+  Iv kappa;
+  std::array<Iv, D> tangent, curvature;                // |T_i|, |c_i|
+  std::array<Iv, D> signed_tangent, signed_curvature;  // T_i, c_i
+};
+
+template <int D>
+Geometry<D> bound_geometry(const Segment<D>& seg, double t0, double t1) {
+  const double tm = 0.5 * (t0 + t1), r = 0.5 * (t1 - t0);
+  const Vec<D> d1 = seg.first_derivative(tm), d2 = seg.second_derivative(tm), d3 = seg.third_derivative();
+  // Centred forms in delta = t - tm, |delta| <= r (exact Taylor expansions of the cubic):
+  // p'(t) = p'(tm) + p''(tm) delta + p'''/2 delta^2, p''(t) = p''(tm) + p''' delta.
+  const Iv delta{-r, r}, delta2{0.0, r * r};
+  std::array<Iv, D> p1, p2;
+  for (int i = 0; i < D; ++i) {
+    const auto c = static_cast<std::size_t>(i);
+    p1[c] = point(d1[c]) + d2[c] * delta + (0.5 * d3[c]) * delta2;
+    p2[c] = point(d2[c]) + d3[c] * delta;
+  }
+  Iv speed2{0.0, 0.0}, dot{0.0, 0.0};
+  for (int i = 0; i < D; ++i) {
+    const auto c = static_cast<std::size_t>(i);
+    speed2 = speed2 + sq(p1[c]);
+    dot = dot + p1[c] * p2[c];
+  }
+  const Iv speed = root(speed2);
+  Iv cross2{0.0, 0.0};
+  if constexpr (D == 2) {
+    cross2 = sq(p1[0] * p2[1] - p1[1] * p2[0]);
+  } else {
+    cross2 = sq(p1[1] * p2[2] - p1[2] * p2[1]) + sq(p1[2] * p2[0] - p1[0] * p2[2]) + sq(p1[0] * p2[1] - p1[1] * p2[0]);
+  }
+  Geometry<D> g;
+  const Iv speed3 = speed2 * speed, speed4 = speed2 * speed2;
+  g.kappa = pad(magnitude(over(root(cross2), speed3)));
+  for (int i = 0; i < D; ++i) {
+    const auto c = static_cast<std::size_t>(i);
+    g.signed_tangent[c] = pad(over(p1[c], speed));
+    // c = (p'' |p'|^2 - (p' . p'') p') / |p'|^4
+    g.signed_curvature[c] = pad(over(p2[c] * speed2 - dot * p1[c], speed4));
+    g.tangent[c] = magnitude(g.signed_tangent[c]);
+    g.curvature[c] = magnitude(g.signed_curvature[c]);
+  }
+  return g;
+}
+
+/// A function with its first two derivatives in t, each bounded over an interval of t: for
+/// bounds of the second derivative in s of the limit curve (second-order automatic
+/// differentiation over intervals).
+struct Jet {
+  Iv v, d1, d2;
+};
+Jet operator+(Jet a, Jet b) { return {a.v + b.v, a.d1 + b.d1, a.d2 + b.d2}; }
+Jet operator-(Jet a, Jet b) { return {a.v - b.v, a.d1 - b.d1, a.d2 - b.d2}; }
+Jet operator*(Jet a, Jet b) { return {a.v * b.v, a.d1 * b.v + a.v * b.d1, a.d2 * b.v + 2.0 * (a.d1 * b.d1) + a.v * b.d2}; }
+Jet operator*(double k, Jet a) { return {k * a.v, k * a.d1, k * a.d2}; }
+bool nonzero(Iv a) { return a.lo > 0 || a.hi < 0; }
+Iv divide(Iv a, Iv b) { return a * Iv{std::min(1.0 / b.lo, 1.0 / b.hi), std::max(1.0 / b.lo, 1.0 / b.hi)}; }
+std::optional<Jet> divide(Jet f, Jet g) {
+  if (!nonzero(g.v)) return std::nullopt;
+  Jet h;
+  h.v = divide(f.v, g.v);
+  h.d1 = divide(f.d1 - h.v * g.d1, g.v);
+  h.d2 = divide(f.d2 - 2.0 * (h.d1 * g.d1) - h.v * g.d2, g.v);
+  return h;
+}
+std::optional<Jet> root(Jet f) {
+  if (!(f.v.lo > 0)) return std::nullopt;
+  Jet r;
+  r.v = root(f.v);
+  const Iv twice = 2.0 * r.v;
+  r.d1 = divide(f.d1, twice);
+  r.d2 = divide(f.d2 - 2.0 * (r.d1 * r.d1), twice);
+  return r;
+}
+
+/// x <= value + slope (s - s0) over the interval [s0, s1].
+struct CapLine {
+  double value, slope;
+  LimitKind kind;
+  int axis;
+};
+constexpr std::size_t kMaxLines = 8;  // v-max, a-normal, axis-v and axis-a per axis
+
+/// What one interval allows in one of the two problems: x = v^2 under the lines, |dx/ds| <= slope.
+struct Allowed {
+  std::array<CapLine, kMaxLines> lines;
+  std::size_t count = 0;
+  /// The slopes of x allowed on the interval while x stays in [xl, xh]: rising (twice the
+  /// largest acceleration) and falling (twice the largest deceleration), from a-max and, per
+  /// axis, -A_i <= a_t T_i + x c_i <= A_i with T_i, c_i in their signed ranges: the conservative
+  /// problem keeps it for every T_i, c_i and x of the ranges, the relaxed one for some.
+  std::optional<double> a_max;
+  std::array<double, 3> axis_a{};
+  std::array<Iv, 3> axis_t{}, axis_c{};
+  std::size_t axes = 0;
+  bool conservative = true;
+  double slope = kInf;  // the slope the caps are clipped to (for the pieces' labels)
+  LimitKind slope_by = LimitKind::a_max;
+  int slope_axis = -1;
+
+  struct Slopes {
+    double rise, fall;
+    LimitKind rise_by = LimitKind::a_max, fall_by = LimitKind::a_max;
+    int rise_axis = -1, fall_axis = -1;
+  };
+  Slopes slopes(double xl, double xh) const {
+    Slopes out{a_max ? 2.0 * *a_max : kInf, a_max ? 2.0 * *a_max : kInf};
+    const auto lower = [](double& bound, LimitKind& by, int& axis, double v, int i) {
+      if (v < bound) bound = std::max(0.0, v), by = LimitKind::axis_a, axis = i;
+    };
+    for (std::size_t i = 0; i < axes; ++i) {
+      const Iv t = axis_t[i], c = axis_c[i];
+      const double xc[] = {xl * c.lo, xl * c.hi, xh * c.lo, xh * c.hi};
+      const double most = *std::max_element(xc, xc + 4), least = *std::min_element(xc, xc + 4);
+      const double A = axis_a[i];
+      const int ax = static_cast<int>(i);
+      if (conservative) {
+        // rising y: y/2 T + x c <= A for T up to t.hi, >= -A for T down to t.lo
+        if (t.hi > 0) lower(out.rise, out.rise_by, out.rise_axis, 2.0 * (A - most) / t.hi, ax);
+        if (t.lo < 0) lower(out.rise, out.rise_by, out.rise_axis, 2.0 * (A + least) / -t.lo, ax);
+        // falling w (y = -w): -w/2 T + x c <= A for T down to t.lo, >= -A for T up to t.hi
+        if (t.lo < 0) lower(out.fall, out.fall_by, out.fall_axis, 2.0 * (A - most) / -t.lo, ax);
+        if (t.hi > 0) lower(out.fall, out.fall_by, out.fall_axis, 2.0 * (A + least) / t.hi, ax);
+      } else {
+        // implied for some T, c, x of the ranges: only sign-definite T constrains
+        if (t.lo > 0) lower(out.rise, out.rise_by, out.rise_axis, 2.0 * (A - least) / t.lo, ax);
+        if (t.hi < 0) lower(out.rise, out.rise_by, out.rise_axis, 2.0 * (A + most) / -t.hi, ax);
+        if (t.hi < 0) lower(out.fall, out.fall_by, out.fall_axis, 2.0 * (A - least) / -t.hi, ax);
+        if (t.lo > 0) lower(out.fall, out.fall_by, out.fall_axis, 2.0 * (A + most) / t.lo, ax);
+      }
+    }
+    return out;
+  }
+  double cap(double ds) const {
+    double c = kInf;
+    for (std::size_t k = 0; k < count; ++k) c = std::min(c, lines[k].value + lines[k].slope * ds);
+    return c;
+  }
+  /// The line lowest at ds (the limit that holds there).
+  const CapLine& holding(double ds) const {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < count; ++k)
+      if (lines[k].value + lines[k].slope * ds < lines[best].value + lines[best].slope * ds) best = k;
+    return lines[best];
+  }
+  /// The largest x the lines allow on [0, h].
+  double top(double h) const {
+    double t = kInf;
+    for (std::size_t k = 0; k < count; ++k) t = std::min(t, std::max(lines[k].value, lines[k].value + lines[k].slope * h));
+    return t;
+  }
+  /// The lowest x the lines allow on [0, h].
+  double bottom(double h) const {
+    double b = kInf;
+    for (std::size_t k = 0; k < count; ++k) b = std::min(b, std::min(lines[k].value, lines[k].value + lines[k].slope * h));
+    return b;
+  }
+  /// Each line within the slopes: its envelope on [0, h] (a motion under the line whose slope
+  /// keeps them stays under it), pivoted at the line's lower end.
+  void clip(double h, const Slopes& sl) {
+    for (std::size_t k = 0; k < count; ++k) {
+      CapLine& l = lines[k];
+      if (l.slope > sl.rise) l.slope = sl.rise;
+      else if (l.slope < -sl.fall) l.value += (l.slope + sl.fall) * h, l.slope = -sl.fall;
+    }
+    slope = std::max(sl.rise, sl.fall);
+  }
+};
+
+/// The limit curve's velocity-type terms at one point of a segment (exact geometry): v-max^2,
+/// a-normal / kappa, axis-v_i^2 / T_i^2, axis-a_i / |c_i| (infinite where a term does not bind).
+template <int D>
+std::array<double, kMaxLines> terms_at(const Segment<D>& seg, double t, const MachineLimits& m, double an) {
+  const Geometry<D> g = bound_geometry(seg, t, t);
+  std::array<double, kMaxLines> out;
+  out.fill(kInf);
+  out[0] = m.v_max * m.v_max;
+  const double kappa = 0.5 * (g.kappa.lo + g.kappa.hi);
+  if (an < kInf && kappa > 0) out[1] = an / kappa;
+  for (std::size_t i = 0; i < m.axis_v_max.size(); ++i) {
+    const double tt = 0.5 * (g.tangent[i].lo + g.tangent[i].hi);
+    if (tt > 0) out[2 + i] = (m.axis_v_max[i] / tt) * (m.axis_v_max[i] / tt);
+  }
+  for (std::size_t i = 0; i < m.axis_a_max.size(); ++i) {
+    const double c = 0.5 * (g.curvature[i].lo + g.curvature[i].hi);
+    if (c > 0) out[2 + D + i] = m.axis_a_max[i] / c;
+  }
+  return out;
+}
+
+/// Bounds over [t0, t1] of d^2/ds^2 of the terms a-normal / kappa and axis-v_i^2 / T_i^2 (the
+/// others: nullopt, where a bound cannot be had: a term without its limit, an inflection, a
+/// tangent component through 0).
+template <int D>
+std::array<std::optional<Iv>, kMaxLines> second_derivatives(const Segment<D>& seg, double t0, double t1,
+                                                            const MachineLimits& m, double an) {
+  const double tm = 0.5 * (t0 + t1), r = 0.5 * (t1 - t0);
+  const Vec<D> d1 = seg.first_derivative(tm), d2 = seg.second_derivative(tm), d3 = seg.third_derivative();
+  const Iv delta{-r, r}, delta2{0.0, r * r};
+  std::array<Jet, D> p1, p2;
+  for (int i = 0; i < D; ++i) {
+    const auto c = static_cast<std::size_t>(i);
+    const Iv p2v = point(d2[c]) + d3[c] * delta;
+    p1[c] = {point(d1[c]) + d2[c] * delta + (0.5 * d3[c]) * delta2, p2v, point(d3[c])};
+    p2[c] = {p2v, point(d3[c]), point(0.0)};
+  }
+  Jet speed2{point(0.0), point(0.0), point(0.0)};
+  for (const Jet& c : p1) speed2 = speed2 + c * c;
+  std::array<std::optional<Iv>, kMaxLines> out{};
+  const std::optional<Jet> speed = root(speed2);
+  if (!speed) return out;
+  // d^2 f / ds^2 = (f_tt sigma - f_t sigma_t) / sigma^3, sigma = |p'|.
+  const auto in_s = [&](const Jet& f) {
+    const Iv s3 = speed->v * speed->v * speed->v;
+    return divide(f.d2 * speed->v - f.d1 * speed->d1, s3);
+  };
+  out[0] = point(0.0);  // v-max^2
+  if (an < kInf) {
+    std::optional<Jet> cross;
+    if constexpr (D == 2) {
+      const Jet c = p1[0] * p2[1] - p1[1] * p2[0];
+      if (c.v.lo > 0) cross = c;
+      else if (c.v.hi < 0) cross = -1.0 * c;
+    } else {
+      const Jet cx = p1[1] * p2[2] - p1[2] * p2[1], cy = p1[2] * p2[0] - p1[0] * p2[2], cz = p1[0] * p2[1] - p1[1] * p2[0];
+      cross = root(cx * cx + cy * cy + cz * cz);
+    }
+    if (cross)
+      if (const auto f = divide(an * (speed2 * *speed), *cross)) out[1] = in_s(*f);
+  }
+  for (std::size_t i = 0; i < m.axis_v_max.size(); ++i)
+    if (nonzero(p1[i].v))
+      if (const auto f = divide((m.axis_v_max[i] * m.axis_v_max[i]) * speed2, p1[i] * p1[i])) out[2 + i] = in_s(*f);
+  return out;
+}
+
+/// The two problems' allowances on one interval [t0, t1] ([s0, s1] in arc length): for each
+/// term, the chord of its values at the ends, moved by h^2/8 times its second derivative's bound
+/// (down, for the conservative problem: under the term on the whole interval; up for the relaxed
+/// one), or, without such a bound, the constant bound from the geometry's range; each line then
+/// within the slope bound (its g-Lipschitz envelope on the interval, pivoted at its lower end).
+template <int D>
+std::pair<Allowed, Allowed> allowances(const Segment<D>& seg, double t0, double t1, double s0, double s1,
+                                       const MachineLimits& m) {
+  const double an = m.a_normal ? *m.a_normal : (m.a_max ? *m.a_max : kInf);
+  const Geometry<D> g = bound_geometry(seg, t0, t1);
+  const auto at0 = terms_at(seg, t0, m, an), at1 = terms_at(seg, t1, m, an);
+  const auto bend = second_derivatives(seg, t0, t1, m, an);
+  const double h = s1 - s0, quarter = 0.125 * h * h;
+  std::pair<Allowed, Allowed> out;
+  for (const bool conservative : {true, false}) {
+    Allowed& a = conservative ? out.first : out.second;
+    // Constant bounds from the geometry's range, as the fallback of each term.
+    std::array<double, kMaxLines> flat;
+    flat.fill(kInf);
+    flat[0] = m.v_max * m.v_max;
+    const double kappa = conservative ? g.kappa.hi : g.kappa.lo;
+    if (an < kInf && kappa > 0) flat[1] = an / kappa;  // 0 for an unbounded curvature: a stop
+    for (std::size_t i = 0; i < m.axis_v_max.size(); ++i) {
+      const double t = conservative ? g.tangent[i].hi : g.tangent[i].lo;
+      if (t > 0) flat[2 + i] = (m.axis_v_max[i] / t) * (m.axis_v_max[i] / t);
+    }
+    for (std::size_t i = 0; i < m.axis_a_max.size(); ++i) {
+      const double c = conservative ? g.curvature[i].hi : g.curvature[i].lo;
+      if (c > 0) flat[2 + D + i] = m.axis_a_max[i] / c;
+    }
+    double top = kInf;  // the largest x the interval allows: for the axis-a slope bounds
+    for (std::size_t k = 0; k < kMaxLines; ++k) {
+      const LimitKind kind = k == 0 ? LimitKind::v_max : k == 1 ? LimitKind::a_normal
+                             : k < 2 + D              ? LimitKind::axis_v
+                                                      : LimitKind::axis_a;
+      const int axis = k < 2 ? -1 : static_cast<int>(k < 2 + D ? k - 2 : k - 2 - D);
+      CapLine line{flat[k], 0.0, kind, axis};
+      if (bend[k] && std::isfinite(at0[k]) && std::isfinite(at1[k]) && std::isfinite(bend[k]->lo) &&
+          std::isfinite(bend[k]->hi) && h > 0) {
+        const double shift = conservative ? -quarter * std::max(0.0, bend[k]->hi) : quarter * std::max(0.0, -bend[k]->lo);
+        const CapLine chord{at0[k] + shift, (at1[k] - at0[k]) / h, kind, axis};
+        // Both are valid bounds: the chord where it is the tighter at both ends (near an
+        // inflection the curvature term's chord may fall below 0 at one end).
+        const double c0 = chord.value, c1 = chord.value + chord.slope * h;
+        const double mean = 0.5 * (c0 + c1);
+        if (conservative ? std::min(c0, c1) >= 0.0 && mean >= line.value : !(line.value < kInf) || mean <= line.value)
+          line = chord;
+      }
+      if (!(line.value < kInf)) continue;
+      a.lines[a.count++] = line;
+      top = std::min(top, std::max(line.value, line.value + line.slope * h));
+    }
+    // |a_t T_i + v^2 c_i| <= A_i: conservative |a_t| T_hi + x c_hi <= A_i; relaxed
+    // |a_t| T_lo <= A_i + x c_hi. The conservative slope is set by the solver for the x the
+    // motion can reach on the interval; the relaxed one for any x under the caps.
+    a.a_max = m.a_max;
+    a.conservative = conservative;
+    a.axes = m.axis_a_max.size();
+    for (std::size_t i = 0; i < a.axes; ++i) {
+      a.axis_a[i] = m.axis_a_max[i];
+      a.axis_t[i] = g.signed_tangent[i];
+      a.axis_c[i] = g.signed_curvature[i];
+    }
+    (void)top;
+  }
+  return out;
+}
+
+/// The time of a piece of length ds with x linear from xa to xb (constant acceleration).
+double piece_time(double ds, double xa, double xb) {
+  if (ds <= 0) return 0.0;
+  const double sum = std::sqrt(xa) + std::sqrt(xb);
+  return sum > 0 ? 2.0 * ds / sum : kInf;
+}
+
+struct Interval {
+  std::size_t segment;
+  double t0, t1, s0, s1;  // parameters and arc lengths on the path (one lap)
+  Allowed conservative, relaxed;
+};
+
+/// The exact optimum of a problem with constant caps and slopes per interval: the minimum of the
+/// forward and the backward curves. `knot_cap[j]` caps x at the start of interval j (and
+/// knot_cap[n] at the end): the corners, the start and end speeds. Returns the pieces (times
+/// from 0) and, per interval, the time spent in it.
+struct Solution {
+  std::vector<ProfilePiece> pieces;
+  std::vector<double> interval_time, interval_low;  // time in, and lowest x on, each interval
+  double total = 0.0;
+  bool feasible = true;
+};
+
+/// `floor[j]`: a lower bound of the optimal motion on interval j (the conservative solution's
+/// lowest x there), for the relaxed problem's axis ranges; empty for the conservative problem.
+Solution solve(const std::vector<double>& s, const std::vector<Interval>& intervals, bool conservative,
+               const std::vector<double>& knot_cap, const std::vector<double>& floor, bool keep_pieces) {
+  const std::size_t n = s.size() - 1, per_lap = intervals.size();
+  // The interval's allowance with its caps clipped to the slopes for their own range (the same
+  // in each pass: it depends on the interval only).
+  const auto allowance = [&](std::size_t j, double h) {
+    Allowed al = conservative ? intervals[j % per_lap].conservative : intervals[j % per_lap].relaxed;
+    const double top = al.top(h), low = conservative ? std::max(0.0, al.bottom(h)) : (floor.empty() ? 0.0 : floor[j]);
+    al.clip(h, al.slopes(low, top));
+    return al;
+  };
+  // Each curve takes the slope allowed for the x it can reach on the interval: from where it
+  // enters up to that plus the largest slope there times the length (so the ranges of the
+  // axis limits hold: the curve never leaves them); the caps are clipped to the slopes for
+  // their own range.
+  std::vector<double> forward(n + 1), backward(n + 1);
+  std::vector<Allowed::Slopes> rise(n), fall(n);
+  forward[0] = knot_cap[0];
+  for (std::size_t j = 0; j < n; ++j) {
+    const double h = s[j + 1] - s[j];
+    const Allowed al = allowance(j, h);
+    const double top = al.top(h), low = al.conservative ? std::min(forward[j], top) : (floor.empty() ? 0.0 : floor[j]);
+    const double from = al.conservative ? std::min(forward[j], top) : low;
+    const double steepest = al.slopes(from, al.conservative ? from : top).rise;
+    const double reach = std::min(top, forward[j] + steepest * h);
+    rise[j] = al.slopes(al.conservative ? from : low, reach);
+    forward[j + 1] = std::min({forward[j] + rise[j].rise * h, al.cap(h), knot_cap[j + 1]});
+  }
+  backward[n] = knot_cap[n];
+  for (std::size_t j = n; j-- > 0;) {
+    const double h = s[j + 1] - s[j];
+    const Allowed al = allowance(j, h);
+    const double top = al.top(h), low = al.conservative ? std::min(backward[j + 1], top) : (floor.empty() ? 0.0 : floor[j]);
+    const double steepest = al.slopes(low, al.conservative ? low : top).fall;
+    const double reach = std::min(top, backward[j + 1] + steepest * h);
+    fall[j] = al.slopes(low, reach);
+    backward[j] = std::min({backward[j + 1] + fall[j].fall * h, al.cap(0.0), knot_cap[j]});
+  }
+  Solution out;
+  out.interval_time.resize(n);
+  out.interval_low.assign(n, kInf);
+  double t = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double a = s[j], h = s[j + 1] - s[j], g = std::max(rise[j].rise, fall[j].fall);
+    const Allowed al = allowance(j, h);
+    // The lines over ds in [0, h]: the caps, the rise from the forward value, the fall to the
+    // backward one; x is their minimum, linear between their crossings.
+    std::array<CapLine, kMaxLines + 2> lines;
+    std::size_t count = al.count;
+    std::copy(al.lines.begin(), al.lines.begin() + static_cast<std::ptrdiff_t>(al.count), lines.begin());
+    const bool bounded = std::isfinite(g);
+    if (bounded) {
+      lines[count++] = {forward[j], rise[j].rise, rise[j].rise_by, rise[j].rise_axis};
+      lines[count++] = {backward[j + 1] + fall[j].fall * h, -fall[j].fall, fall[j].fall_by, fall[j].fall_axis};
+    } else {  // no slope limit (a relaxed problem without one): only the ends are held
+      lines[count++] = {std::min(forward[j], backward[j + 1]) , 0.0, al.slope_by, al.slope_axis};
+    }
+    const auto x_at = [&](double ds) {
+      double x = kInf;
+      for (std::size_t k = 0; k < count; ++k) x = std::min(x, lines[k].value + lines[k].slope * ds);
+      return std::max(0.0, x);
+    };
+    std::array<double, 2 + (kMaxLines + 2) * (kMaxLines + 1) / 2> cuts;
+    std::size_t m = 0;
+    cuts[m++] = 0.0;
+    cuts[m++] = h;
+    for (std::size_t p = 0; p < count; ++p)
+      for (std::size_t q = p + 1; q < count; ++q)
+        if (lines[p].slope != lines[q].slope) {
+          const double c = (lines[q].value - lines[p].value) / (lines[p].slope - lines[q].slope);
+          if (c > 0.0 && c < h) cuts[m++] = c;
+        }
+    std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(m));
+    double time_in = 0.0;
+    for (std::size_t q = 0; q + 1 < m; ++q) {
+      const double d0 = cuts[q], d1 = cuts[q + 1];
+      if (!(d1 > d0)) continue;
+      const double x0 = x_at(d0), x1 = x_at(d1), dt = piece_time(d1 - d0, x0, x1);
+      out.interval_low[j] = std::min({out.interval_low[j], x0, x1});
+      if (keep_pieces) {
+        // The line that holds the piece (lowest at its middle) gives its slope, exactly.
+        const double mid = 0.5 * (d0 + d1);
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < count; ++k)
+          if (lines[k].value + lines[k].slope * mid < lines[best].value + lines[best].slope * mid) best = k;
+        const bool stopped = x0 == 0.0 && x1 == 0.0;
+        out.pieces.push_back({a + d0, a + d1, x0, x1, t + time_in, stopped ? 0.0 : lines[best].slope,
+                              stopped ? LimitKind::stop : lines[best].kind, lines[best].axis});
+      }
+      time_in += dt;
+    }
+    out.interval_time[j] = time_in;
+    t += time_in;
+  }
+  out.total = t;
+  out.feasible = std::isfinite(t);
+  return out;
+}
+
+}  // namespace
+
+template <int D>
+TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const MachineLimits& limits, std::size_t laps)
+    : table_(&table), limits_(limits), laps_(laps) {
+  const auto positive = [](const char* name, double v) {
+    if (!(v > 0) || !std::isfinite(v)) bad(std::string("--") + name + " must be a number > 0 (got " + std::to_string(v) + ")");
+  };
+  positive("v-max", limits.v_max);
+  if (!limits.a_max && limits.axis_a_max.empty())
+    bad("the limits rule needs an acceleration limit: --a-max, or --axis-a-max");
+  if (limits.a_max) positive("a-max", *limits.a_max);
+  if (limits.a_normal) positive("a-normal", *limits.a_normal);
+  for (const auto* axis : {&limits.axis_v_max, &limits.axis_a_max}) {
+    if (!axis->empty() && axis->size() != static_cast<std::size_t>(D))
+      bad(std::string(axis == &limits.axis_v_max ? "--axis-v-max" : "--axis-a-max") + " needs one value per axis (" +
+          std::to_string(D) + ")");
+    for (const double v : *axis) positive(axis == &limits.axis_v_max ? "axis-v-max" : "axis-a-max", v);
+  }
+  for (const auto& [name, v] : {std::pair{"v-start", limits.v_start}, std::pair{"v-end", limits.v_end}})
+    if (!(v >= 0) || !std::isfinite(v)) bad(std::string("--") + name + " must be a number >= 0");
+  if (laps < 1) bad("laps must be at least 1");
+  const CubicSpline<D>& spline = table.spline();
+  if (laps > 1 && !spline.closed()) bad("--laps needs a closed path (--end periodic)");
+  const double length = table.path_length();
+  travelled_ = length * static_cast<double>(laps);
+  const std::size_t segments = spline.path_segment_count();
+
+  // The limit curve at a point, from the exact geometry there: the start and end speeds must be
+  // under it.
+  const double an = limits.a_normal ? *limits.a_normal : (limits.a_max ? *limits.a_max : kInf);
+  const auto under_limit_curve = [&](double v, std::size_t seg, double t, double where, const char* option) {
+    const auto terms = terms_at(spline.segments()[seg], t, limits, an);
+    const auto lowest = std::min_element(terms.begin(), terms.end()) - terms.begin();
+    const char* names[] = {"--v-max", "--a-normal", "--axis-v-max", "--axis-v-max", "--axis-v-max",
+                           "--axis-a-max", "--axis-a-max", "--axis-a-max"};
+    const double cap = terms[static_cast<std::size_t>(lowest)];
+    if (v * v > cap * (1 + 1e-12))
+      infeasible(std::string(option) + " " + std::to_string(v) + " is above the limit curve at arc length " +
+                 std::to_string(where) + ": " + names[lowest < 2 ? lowest : lowest < 2 + D ? 2 : 5] + " allows at most " +
+                 std::to_string(std::sqrt(cap)) + " there");
+  };
+  under_limit_curve(limits.v_start, 0, 0.0, 0.0, "--v-start");
+  under_limit_curve(limits.v_end, segments - 1, spline.segments()[segments - 1].h, travelled_, "--v-end");
+
+  // Corners: where the tangent turns at a knot the motion stops (the normal acceleration of a
+  // turn in no time is unbounded).
+  std::vector<char> corner(segments + 1, 0);
+  for (std::size_t i = 0; i + 1 < segments || (spline.closed() && i + 1 == segments && laps > 1); ++i) {
+    const std::size_t next = (i + 1) % segments;
+    const Vec<D> a = spline.segments()[i].first_derivative(spline.segments()[i].h), b = spline.segments()[next].first_derivative(0.0);
+    const double cosine = dot(a, b) / (norm(a) * norm(b));
+    if (!(cosine > 1.0 - 1e-12)) corner[i + 1] = 1;
+  }
+
+  std::vector<Interval> intervals;
+  const auto make = [&](std::size_t seg, double t0, double t1, double s0, double s1) {
+    const auto [cons, relax] = allowances(spline.segments()[seg], t0, t1, s0, s1, limits);
+    return Interval{seg, t0, t1, s0, s1, cons, relax};
+  };
+  for (std::size_t seg = 0; seg < segments; ++seg) {
+    const double h = spline.segments()[seg].h;
+    constexpr int start_pieces = 4;
+    double s_prev = table.knot_lengths()[seg];
+    for (int q = 0; q < start_pieces; ++q) {
+      const double t0 = h * q / start_pieces, t1 = q + 1 == start_pieces ? h : h * (q + 1) / start_pieces;
+      const double s1 = q + 1 == start_pieces ? table.knot_lengths()[seg + 1] : table.length_at(SegmentParam{seg, t1});
+      intervals.push_back(make(seg, t0, t1, s_prev, s1));
+      s_prev = s1;
+    }
+  }
+
+  Solution best;
+  for (;;) {
+    // The intervals over every lap, their knots and caps.
+    const std::size_t n = intervals.size();
+    std::vector<double> s(n * laps + 1);
+    std::vector<double> knot_cons(n * laps + 1), knot_relax(n * laps + 1);
+    for (std::size_t lap = 0; lap < laps; ++lap)
+      for (std::size_t j = 0; j < n; ++j) s[lap * n + j] = intervals[j].s0 + length * static_cast<double>(lap);
+    s[n * laps] = travelled_;
+    for (std::size_t at = 0; at <= n * laps; ++at) {
+      const std::size_t j = at % n, before = (at + n - 1) % n;
+      const double h_before = at > 0 ? s[at] - s[at - 1] : 0.0;
+      const double before_c = at > 0 ? intervals[before].conservative.cap(h_before) : kInf;
+      const double after_c = at < n * laps ? intervals[j].conservative.cap(0.0) : kInf;
+      const double before_r = at > 0 ? intervals[before].relaxed.cap(h_before) : kInf;
+      const double after_r = at < n * laps ? intervals[j].relaxed.cap(0.0) : kInf;
+      knot_cons[at] = std::min(before_c, after_c);
+      knot_relax[at] = std::min(before_r, after_r);
+      const bool at_knot = at == n * laps || (j == 0 ? true : intervals[j].segment != intervals[j - 1].segment);
+      if (at_knot && at > 0 && at < n * laps) {
+        const std::size_t knot = j == 0 ? segments : intervals[j].segment;
+        if (corner[knot]) knot_cons[at] = knot_relax[at] = 0.0;
+      }
+    }
+    knot_cons[0] = std::min(knot_cons[0], limits.v_start * limits.v_start);
+    knot_relax[0] = std::min(knot_relax[0], limits.v_start * limits.v_start);
+    knot_cons[n * laps] = std::min(knot_cons[n * laps], limits.v_end * limits.v_end);
+    knot_relax[n * laps] = std::min(knot_relax[n * laps], limits.v_end * limits.v_end);
+
+    const Solution upper = solve(s, intervals, true, knot_cons, {}, false);
+    // The optimum is at least the conservative motion (the feasible motions' pointwise maximum
+    // is feasible and optimal): its lowest x on each interval bounds the relaxed axis ranges.
+    std::vector<double> floor = upper.interval_low;
+    for (double& f : floor)
+      if (!std::isfinite(f) || !upper.feasible) f = 0.0;
+    const Solution lower = solve(s, intervals, false, knot_relax, floor, false);
+    if (!lower.feasible) {
+      // The relaxed problem stops on a stretch: so must every motion of the path.
+      std::size_t j = 0;
+      while (j < n * laps && std::isfinite(lower.interval_time[j])) ++j;
+      const std::size_t at = std::min(j, n * laps - 1);
+      infeasible("the limits allow no motion near arc length " + std::to_string(s[at]) + " (" +
+                 limit_name(intervals[at % n].relaxed.holding(0.0).kind) + " is 0 there: a cusp of the path?)");
+    }
+    const double gap = upper.total - lower.total;
+    const bool done = upper.feasible && gap <= limits.gap_tolerance * upper.total;
+    if (done || n * 2 > limits.max_intervals) {
+      if (!upper.feasible) {
+        std::size_t j = 0;
+        while (j < n * laps && std::isfinite(upper.interval_time[j])) ++j;
+        infeasible("no motion within the limits found near arc length " + std::to_string(s[std::min(j, n * laps - 1)]) +
+                   " after " + std::to_string(n) + " intervals: the path turns too sharply there for the limits");
+      }
+      best = solve(s, intervals, true, knot_cons, {}, true);
+      lower_bound_ = lower.total;
+      intervals_ = n;
+      break;
+    }
+    // Halve the intervals that hold most of the gap (an infeasible one holds all of it).
+    std::vector<double> share(n, 0.0);
+    for (std::size_t at = 0; at < n * laps; ++at) {
+      const double d = upper.interval_time[at] - lower.interval_time[at];
+      share[at % n] += std::isfinite(d) ? std::max(0.0, d) : kInf;
+    }
+    const double threshold = std::isfinite(gap) ? 0.5 * gap / static_cast<double>(n) : 0.0;
+    std::vector<Interval> next;
+    next.reserve(2 * n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const Interval& iv = intervals[j];
+      const bool split = std::isfinite(gap) ? share[j] > threshold : !std::isfinite(share[j]);
+      if (!split || !(iv.t1 - iv.t0 > 1e-14 * spline.segments()[iv.segment].h)) {
+        next.push_back(iv);
+        continue;
+      }
+      const double tm = 0.5 * (iv.t0 + iv.t1), sm = table.length_at(SegmentParam{iv.segment, tm});
+      next.push_back(make(iv.segment, iv.t0, tm, iv.s0, sm));
+      next.push_back(make(iv.segment, tm, iv.t1, sm, iv.s1));
+    }
+    if (next.size() == n) {  // nothing left to split: the gap is what it is
+      intervals_ = n;
+      best = solve(s, intervals, true, knot_cons, {}, true);
+      lower_bound_ = lower.total;
+      if (!best.feasible) infeasible("no motion within the limits found: the path turns too sharply for them");
+      break;
+    }
+    intervals.swap(next);
+  }
+  pieces_ = std::move(best.pieces);
+  duration_ = best.total;
+}
+
+template <int D>
+typename TimeOptimalProfile<D>::State TimeOptimalProfile<D>::at(double t) const {
+  if (!(t >= 0.0 && t <= duration_)) bad("time " + std::to_string(t) + " is outside the motion [0, " + std::to_string(duration_) + "]");
+  if (t == duration_ || pieces_.empty()) return {travelled_, std::sqrt(limits_.v_end * limits_.v_end), 0.0};
+  const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t, [](double v, const ProfilePiece& p) { return v < p.t0; });
+  const ProfilePiece& p = *(it - 1);
+  const double va = std::sqrt(p.x0), a = 0.5 * p.slope, dt = t - p.t0;
+  const double v = std::max(0.0, va + a * dt);
+  // Constant acceleration: the distance is the mean speed times the time.
+  const double s = std::min(p.s1, p.s0 + 0.5 * (va + v) * dt);
+  return {s, v, a};
+}
+
+template <int D>
+std::vector<SwitchPoint> TimeOptimalProfile<D>::switch_points() const {
+  // Runs of one limit; a run shorter than 1e-6 of the distance (the dip of a cap at an interval's
+  // end, the short climb back) belongs to the run before it.
+  struct Run {
+    SwitchPoint start;
+    double length;
+  };
+  std::vector<Run> runs;
+  const double shortest = 1e-6 * travelled_;
+  for (const ProfilePiece& p : pieces_) {
+    const double len = p.s1 - p.s0;
+    if (!runs.empty() && runs.back().start.limit == p.limit && runs.back().start.axis == p.axis) runs.back().length += len;
+    else if (!runs.empty() && len < shortest) runs.back().length += len;
+    else runs.push_back({{p.s0, p.limit, p.axis}, len});
+  }
+  std::vector<SwitchPoint> out;
+  for (const Run& r : runs)
+    if (out.empty() || out.back().limit != r.start.limit || out.back().axis != r.start.axis) out.push_back(r.start);
+  return out;
+}
+
+template <int D>
+typename TimeOptimalProfile<D>::Peaks TimeOptimalProfile<D>::peaks() const {
+  Peaks k;
+  k.axis_v.resize(limits_.axis_v_max.size());
+  k.axis_a.resize(limits_.axis_a_max.size());
+  const double length = table_->path_length();
+  const CubicSpline<D>& spline = table_->spline();
+  const auto bump = [](LimitPeak& peak, double value, double s) {
+    if (value > peak.value) peak = {value, s};
+  };
+  for (const ProfilePiece& p : pieces_) {
+    const double accel = 0.5 * p.slope;
+    bump(k.accel, std::fabs(accel), p.s0);
+    for (const double w : {0.0, 0.5, 1.0}) {
+      const double s = p.s0 + w * (p.s1 - p.s0), x = p.x0 + w * (p.x1 - p.x0);
+      bump(k.speed, std::sqrt(x), s);
+      double within = std::fmod(s, length);
+      if (s >= length && within == 0.0 && s == travelled_) within = length;
+      const SegmentParam at = table_->param_at(std::min(within, length));
+      const Vec<D> d1 = spline.derivative(at.segment, at.t, 1), d2 = spline.derivative(at.segment, at.t, 2);
+      const double speed = norm(d1);
+      if (!(speed > 0)) continue;
+      const Vec<D> tangent = d1 * (1.0 / speed);
+      const Vec<D> curvature = (d2 - tangent * dot(d2, tangent)) * (1.0 / (speed * speed));
+      bump(k.a_normal, x * norm(curvature), s);
+      for (std::size_t i = 0; i < k.axis_v.size(); ++i) bump(k.axis_v[i], std::sqrt(x) * std::fabs(tangent[i]), s);
+      for (std::size_t i = 0; i < k.axis_a.size(); ++i) bump(k.axis_a[i], std::fabs(accel * tangent[i] + x * curvature[i]), s);
+    }
+  }
+  return k;
+}
+
+template class TimeOptimalProfile<2>;
+template class TimeOptimalProfile<3>;
+
+}  // namespace splinepace

@@ -1,0 +1,104 @@
+// The limits rule through the real binary: the closed form of a straight line, the time axis at
+// --fps (T the same for every F, the last interval shorter), the summary's limits object, the
+// samples' difference quotients within the limits, and the errors of bad limits.
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+
+namespace {
+
+std::vector<double> column(const std::vector<std::vector<std::string>>& rows, const std::string& name) {
+  std::size_t c = 0;
+  while (c < rows[0].size() && rows[0][c] != name) ++c;
+  std::vector<double> out;
+  for (std::size_t r = 1; r < rows.size(); ++r) out.push_back(std::stod(rows[r].at(c)));
+  return out;
+}
+
+}  // namespace
+
+TEST_F(Cli, LimitsOnAStraightLineIsTheClosedForm) {
+  const std::string in = write("line.csv", "x,y\n0,0\n3,4\n6,8\n");  // L = 10
+  const Result r = run({"sample", "--in", in, "--rule", "limits", "--v-max", "2", "--a-max", "0.5", "--fps", "10",
+                        "--summary-only"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double T = j["limits"]["traversal_time"];
+  EXPECT_NEAR(T, 10.0 / 2.0 + 2.0 / 0.5, 1e-9 * T);  // L/V + V/A, L >= V^2/A
+  EXPECT_LE(j["limits"]["optimality_gap_rel"].get<double>(), 1e-6);
+  EXPECT_EQ(j["count"], 91);  // times 0, 0.1, ..., 8.9, then T = 9
+}
+
+TEST_F(Cli, LimitsTimeDoesNotDependOnTheFrameRateAndTheSamplesKeepTheLimits) {
+  double first = 0.0;
+  for (const char* fps : {"20", "50", "137"}) {
+    const Result r = run({"sample", "--in", figure8(), "--rule", "limits", "--v-max", "2", "--a-max", "0.05", "--a-normal",
+                          "0.01", "--axis-v-max", "1.8,1.5", "--fps", fps, "--columns", "time,x,y,speed,accel"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = csv_rows(r.out);
+    const auto t = column(rows, "time"), x = column(rows, "x"), y = column(rows, "y"), v = column(rows, "speed");
+    if (first == 0.0) first = t.back();
+    EXPECT_NEAR(t.back(), first, 1e-12 * first) << fps;
+    const double dt = 1.0 / std::stod(fps);
+    for (std::size_t k = 1; k < t.size(); ++k) {
+      const double h = t[k] - t[k - 1];
+      EXPECT_LE(h, dt + 8 * 2.2e-16 * t[k]);  // k/F and its neighbour, each rounded
+      // Chord speeds are averages of the speed over their window: within the limits.
+      EXPECT_LE(std::hypot(x[k] - x[k - 1], y[k] - y[k - 1]) / h, 2.0 * (1 + 1e-9));
+      EXPECT_LE(std::fabs(x[k] - x[k - 1]) / h, 1.8 * (1 + 1e-9));
+      EXPECT_LE(std::fabs(y[k] - y[k - 1]) / h, 1.5 * (1 + 1e-9));
+      EXPECT_LE(std::fabs(v[k] - v[k - 1]) / h, 0.05 * (1 + 1e-9));
+    }
+  }
+}
+
+TEST_F(Cli, LimitsSummaryNamesPeaksAndSwitchPoints) {
+  const Result r = run({"sample", "--in", figure8(), "--rule", "limits", "--v-max", "2", "--a-max", "0.05", "--a-normal",
+                        "0.01", "--count", "200", "--summary-only"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto l = nlohmann::json::parse(r.out)["limits"];
+  EXPECT_LE(l["peaks"]["speed"]["value"].get<double>(), 2.0 * (1 + 1e-12));
+  EXPECT_LE(l["peaks"]["accel"]["value"].get<double>(), 0.05 * (1 + 1e-12));
+  EXPECT_LE(l["peaks"]["a_normal"]["value"].get<double>(), 0.01 * (1 + 1e-9));
+  EXPECT_GT(l["peaks"]["a_normal"]["value"].get<double>(), 0.01 * (1 - 1e-6));  // it binds
+  EXPECT_GE(l["switch_points"].size(), 3u);
+  EXPECT_EQ(l["switch_points"][0]["limit"], "a-max");
+  EXPECT_LE(l["optimum_lower_bound"].get<double>(), l["traversal_time"].get<double>());
+}
+
+TEST_F(Cli, BadLimitsAreOneLineErrors) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--v-max", "0", "--a-max", "1", "--fps", "10"}, "--v-max 0 must be > 0"},
+      {{"--v-max", "1", "--a-max", "-2", "--fps", "10"}, "--a-max -2 must be > 0"},
+      {{"--v-max", "1", "--fps", "10"}, "needs an acceleration limit"},
+      {{"--a-max", "1", "--fps", "10"}, "needs --v-max"},
+      {{"--v-max", "1", "--a-max", "1", "--axis-v-max", "1", "--fps", "10"}, "one value per axis"},
+      {{"--v-max", "1", "--a-max", "1", "--duration", "3", "--fps", "10"}, "--duration is what the limits rule finds"},
+      {{"--v-max", "1", "--a-max", "1"}, "one of --fps F"},
+      {{"--v-max", "1", "--a-max", "1", "--fps", "10", "--method", "paper"}, "--method exact or fast"},
+      {{"--v-max", "1", "--a-max", "1", "--v-start", "3", "--fps", "10"}, "above the limit curve at arc length 0"},
+  };
+  for (const auto& [extra, message] : cases) {
+    std::vector<std::string> args{"sample", "--in", figure8(), "--rule", "limits"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = run(args);
+    EXPECT_NE(r.status, 0) << message;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  const Result other = run({"sample", "--in", figure8(), "--count", "5", "--a-max", "1"});
+  EXPECT_NE(other.err.find("--a-max needs --rule limits"), std::string::npos) << other.err;
+}
+
+TEST_F(Cli, LimitsStopAtACornerOfAPath) {
+  // Two straight legs of 10 with a right angle between them: each leg from rest to rest,
+  // T = 2 (L/V + V/A) = 18.
+  const Result r = run({"sample", "--svg-path", "M 0 0 L 10 0 L 10 10", "--rule", "limits", "--v-max", "2", "--a-max",
+                        "0.5", "--fps", "10", "--summary-only"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["limits"]["traversal_time"].get<double>(), 18.0, 1e-9 * 18.0);
+}

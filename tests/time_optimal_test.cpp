@@ -1,0 +1,148 @@
+// Tests of the time-optimal profile (time_optimal.hpp): closed forms, and every limit between
+// samples by difference quotients on random curves (a difference quotient is an average of the
+// derivative over its window, so it cannot exceed a bound that holds at every instant).
+// Draft on branch wip/limits: not yet in tests/CMakeLists.txt.
+#include "splinepace/time_optimal.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "splinepace/error.hpp"
+#include "test_support.hpp"
+
+using namespace splinepace;
+
+namespace {
+
+CubicSpline<2> line(double length) {
+  return fit_cubic_spline<2>(test::to_vecs<2>({{0, 0}, {0.5 * length, 0}, {length, 0}}), {});
+}
+
+TEST(TimeOptimal, StraightLineFromRestToRestIsTheClosedForm) {
+  const CubicSpline<2> sp = line(10.0);
+  const ArcLengthTable<2> table(sp);
+  for (const double v : {1.0, 4.0, 5.0, 20.0}) {
+    MachineLimits m;
+    m.v_max = v;
+    m.a_max = 2.0;
+    const TimeOptimalProfile<2> p(table, m);
+    const double L = 10.0, A = 2.0;
+    const double want = L >= v * v / A ? L / v + v / A : 2.0 * std::sqrt(L / A);
+    EXPECT_NEAR(p.duration(), want, 1e-9 * want) << v;
+    EXPECT_LE(p.lower_bound(), p.duration());
+  }
+}
+
+TEST(TimeOptimal, StartAndEndSpeeds) {
+  const CubicSpline<2> sp = line(10.0);
+  const ArcLengthTable<2> table(sp);
+  MachineLimits m;
+  m.v_max = 3.0;
+  m.a_max = 1.0;
+  m.v_start = 1.0;
+  m.v_end = 2.0;
+  const TimeOptimalProfile<2> p(table, m);
+  // Accelerate 1 -> 3 over (9 - 1)/2 = 4, cruise, decelerate 3 -> 2 over (9 - 4)/2 = 2.5.
+  const double want = (3.0 - 1.0) / 1.0 + (3.0 - 2.0) / 1.0 + (10.0 - 4.0 - 2.5) / 3.0;
+  EXPECT_NEAR(p.duration(), want, 1e-9 * want);
+  EXPECT_NEAR(p.at(0.0).speed, 1.0, 1e-12);
+  EXPECT_NEAR(p.at(p.duration()).speed, 2.0, 1e-12);
+}
+
+TEST(TimeOptimal, ConstantCurvatureCruisesAtTheNormalLimit) {
+  // A periodic spline through 48 points of a circle: curvature within 1e-4 of 1/R.
+  std::vector<std::vector<double>> pts;
+  const double R = 10.0;
+  for (int i = 0; i < 48; ++i) pts.push_back({R * std::cos(2 * M_PI * i / 48), R * std::sin(2 * M_PI * i / 48)});
+  FitOptions<2> o;
+  o.end = EndCondition::periodic;
+  const CubicSpline<2> sp = fit_cubic_spline<2>(test::to_vecs<2>(pts), o);
+  const ArcLengthTable<2> table(sp);
+  MachineLimits m;
+  m.v_max = 100.0;
+  m.a_max = 5.0;
+  m.a_normal = 2.0;
+  m.v_start = m.v_end = 4.4;  // under sqrt(AN R) = 4.47 (at the knots kappa is a little above 1/R)
+  const TimeOptimalProfile<2> p(table, m, 2);
+  // Cruising at sqrt(AN / kappa) nearly everywhere: T = the integral of sqrt(kappa / AN) ds, which
+  // for kappa within 1e-4 of 1/R is within 1e-4 / 2 of 2 L / sqrt(AN R); the accelerations from
+  // and to 4.4 (over 0.06 of arc length at a-max 5) add about 1e-5 s of some 28 s.
+  const double want = 2.0 * table.path_length() / std::sqrt(2.0 * R);
+  EXPECT_NEAR(p.duration(), want, 1e-4 * want);
+  EXPECT_LE((p.duration() - p.lower_bound()) / p.duration(), 1e-6);
+}
+
+TEST(TimeOptimal, EachAxisVelocityLimitBinds) {
+  // A diagonal line: |v T_x| = v cos(30 deg) <= 2 binds before v-max.
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  const CubicSpline<2> sp = fit_cubic_spline<2>(test::to_vecs<2>({{0, 0}, {5 * c, 5 * s}, {10 * c, 10 * s}}), {});
+  const ArcLengthTable<2> table(sp);
+  for (int axis = 0; axis < 2; ++axis) {
+    MachineLimits m;
+    m.v_max = 100.0;
+    m.a_max = 1.0;
+    m.axis_v_max = {100.0, 100.0};
+    m.axis_v_max[static_cast<std::size_t>(axis)] = 1.0;
+    const TimeOptimalProfile<2> p(table, m);
+    const double v = 1.0 / (axis == 0 ? c : s), L = 10.0;
+    const double want = L / v + v;  // accelerate at 1 to v and back: v^2 / A <= L
+    EXPECT_NEAR(p.duration(), want, 1e-9 * want) << axis;
+  }
+}
+
+TEST(TimeOptimal, LimitsHoldBetweenSamplesOnRandomCurves) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    std::vector<std::vector<double>> pts{{0, 0}};
+    for (int i = 1; i < 30; ++i) pts.push_back({pts.back()[0] + 2 + u(rng), pts.back()[1] + 2 * u(rng)});
+    const CubicSpline<2> sp = fit_cubic_spline<2>(test::to_vecs<2>(pts), {});
+    const ArcLengthTable<2> table(sp);
+    MachineLimits m;
+    m.v_max = 3.0;
+    m.a_max = 2.0;
+    m.a_normal = 1.5;
+    m.axis_v_max = {2.8, 1.5};
+    const TimeOptimalProfile<2> p(table, m);
+    // Samples at 1 kHz: speeds from chords over time, per axis, and second differences.
+    const double dt = 1e-3;
+    std::vector<Vec<2>> at;
+    for (double t = 0; t < p.duration(); t += dt) {
+      const SegmentParam sp_at = table.param_at(std::min(p.at(t).s, table.path_length()));
+      at.push_back(sp.position(sp_at.segment, sp_at.t));
+    }
+    for (std::size_t k = 1; k < at.size(); ++k) {
+      const Vec<2> d = at[k] - at[k - 1];
+      EXPECT_LE(norm(d) / dt, m.v_max * (1 + 1e-9));
+      EXPECT_LE(std::fabs(d[0]) / dt, m.axis_v_max[0] * (1 + 1e-9));
+      EXPECT_LE(std::fabs(d[1]) / dt, m.axis_v_max[1] * (1 + 1e-9));
+    }
+    // The tangential acceleration from the profile's own speed, by differences.
+    for (double t = dt; t + dt < p.duration(); t += dt)
+      EXPECT_LE(std::fabs(p.at(t + dt).speed - p.at(t).speed) / dt, *m.a_max * (1 + 1e-9));
+  }
+}
+
+TEST(TimeOptimal, BadLimitsAreRefused) {
+  const CubicSpline<2> sp = line(10.0);
+  const ArcLengthTable<2> table(sp);
+  MachineLimits m;
+  m.v_max = 0.0;
+  m.a_max = 1.0;
+  EXPECT_THROW(TimeOptimalProfile<2>(table, m), Error);
+  m.v_max = 1.0;
+  m.a_max.reset();
+  EXPECT_THROW(TimeOptimalProfile<2>(table, m), Error);
+  m.a_max = -1.0;
+  EXPECT_THROW(TimeOptimalProfile<2>(table, m), Error);
+  m.a_max = 1.0;
+  m.v_start = 2.0;  // above v-max at the start
+  EXPECT_THROW(TimeOptimalProfile<2>(table, m), Error);
+  m.v_start = 0.0;
+  m.axis_v_max = {1.0};  // one value for two axes
+  EXPECT_THROW(TimeOptimalProfile<2>(table, m), Error);
+}
+
+}  // namespace
