@@ -83,19 +83,34 @@ struct Geometry {
   std::array<Iv, D> signed_tangent, signed_curvature;  // T_i, c_i
 };
 
+/// p' and p'' of a cubic over [t0, t1], per coordinate, and its constant p''': centred forms in
+/// delta = t - tm, |delta| <= r (exact Taylor expansions of the cubic):
+/// p'(t) = p'(tm) + p''(tm) delta + p'''/2 delta^2, p''(t) = p''(tm) + p''' delta.
+template <int D>
+struct Derivatives {
+  std::array<Iv, D> p1, p2;
+  Vec<D> p3;
+};
+
+template <int D>
+Derivatives<D> centred_derivatives(const Segment<D>& seg, double t0, double t1) {
+  const double tm = 0.5 * (t0 + t1), r = 0.5 * (t1 - t0);
+  const Vec<D> d1 = seg.first_derivative(tm), d2 = seg.second_derivative(tm);
+  const Iv delta{-r, r}, delta2{0.0, r * r};
+  Derivatives<D> out;
+  out.p3 = seg.third_derivative();
+  for (std::size_t c = 0; c < static_cast<std::size_t>(D); ++c) {
+    out.p1[c] = point(d1[c]) + d2[c] * delta + (0.5 * out.p3[c]) * delta2;
+    out.p2[c] = point(d2[c]) + out.p3[c] * delta;
+  }
+  return out;
+}
+
 template <int D>
 Geometry<D> bound_geometry(const Segment<D>& seg, double t0, double t1) {
-  const double tm = 0.5 * (t0 + t1), r = 0.5 * (t1 - t0);
-  const Vec<D> d1 = seg.first_derivative(tm), d2 = seg.second_derivative(tm), d3 = seg.third_derivative();
-  // Centred forms in delta = t - tm, |delta| <= r (exact Taylor expansions of the cubic):
-  // p'(t) = p'(tm) + p''(tm) delta + p'''/2 delta^2, p''(t) = p''(tm) + p''' delta.
-  const Iv delta{-r, r}, delta2{0.0, r * r};
-  std::array<Iv, D> p1, p2;
-  for (int i = 0; i < D; ++i) {
-    const auto c = static_cast<std::size_t>(i);
-    p1[c] = point(d1[c]) + d2[c] * delta + (0.5 * d3[c]) * delta2;
-    p2[c] = point(d2[c]) + d3[c] * delta;
-  }
+  const Derivatives<D> dv = centred_derivatives(seg, t0, t1);
+  const std::array<Iv, D>& p1 = dv.p1;
+  const std::array<Iv, D>& p2 = dv.p2;
   Iv speed2{0.0, 0.0}, dot{0.0, 0.0};
   for (int i = 0; i < D; ++i) {
     const auto c = static_cast<std::size_t>(i);
@@ -274,15 +289,11 @@ std::array<double, kMaxLines> terms_at(const Segment<D>& seg, double t, const Ma
 template <int D>
 std::array<std::optional<Iv>, kMaxLines> second_derivatives(const Segment<D>& seg, double t0, double t1,
                                                             const MachineLimits& m, double an) {
-  const double tm = 0.5 * (t0 + t1), r = 0.5 * (t1 - t0);
-  const Vec<D> d1 = seg.first_derivative(tm), d2 = seg.second_derivative(tm), d3 = seg.third_derivative();
-  const Iv delta{-r, r}, delta2{0.0, r * r};
+  const Derivatives<D> dv = centred_derivatives(seg, t0, t1);
   std::array<Jet, D> p1, p2;
-  for (int i = 0; i < D; ++i) {
-    const auto c = static_cast<std::size_t>(i);
-    const Iv p2v = point(d2[c]) + d3[c] * delta;
-    p1[c] = {point(d1[c]) + d2[c] * delta + (0.5 * d3[c]) * delta2, p2v, point(d3[c])};
-    p2[c] = {p2v, point(d3[c]), point(0.0)};
+  for (std::size_t c = 0; c < static_cast<std::size_t>(D); ++c) {
+    p1[c] = {dv.p1[c], dv.p2[c], point(dv.p3[c])};
+    p2[c] = {dv.p2[c], point(dv.p3[c]), point(0.0)};
   }
   Jet speed2{point(0.0), point(0.0), point(0.0)};
   for (const Jet& c : p1) speed2 = speed2 + c * c;
