@@ -20,8 +20,6 @@ const char* limit_name(LimitKind kind) {
     case LimitKind::axis_v: return "axis-v-max";
     case LimitKind::axis_a: return "axis-a-max";
     case LimitKind::stop: return "stop";
-    case LimitKind::start: return "v-start";
-    case LimitKind::end: return "v-end";
   }
   return "?";
 }
@@ -189,9 +187,6 @@ struct Allowed {
   std::array<Iv, 3> axis_t{}, axis_c{};
   std::size_t axes = 0;
   bool conservative = true;
-  double slope = kInf;  // the slope the caps are clipped to (for the pieces' labels)
-  LimitKind slope_by = LimitKind::a_max;
-  int slope_axis = -1;
 
   struct Slopes {
     double rise, fall;
@@ -258,7 +253,6 @@ struct Allowed {
       if (l.slope > sl.rise) l.slope = sl.rise;
       else if (l.slope < -sl.fall) l.value += (l.slope + sl.fall) * h, l.slope = -sl.fall;
     }
-    slope = std::max(sl.rise, sl.fall);
   }
 };
 
@@ -422,40 +416,39 @@ struct Solution {
 Solution solve(const std::vector<double>& s, const std::vector<Interval>& intervals, bool conservative,
                const std::vector<double>& knot_cap, const std::vector<double>& floor, bool keep_pieces) {
   const std::size_t n = s.size() - 1, per_lap = intervals.size();
-  // The interval's allowance with its caps clipped to the slopes for their own range (the same
-  // in each pass: it depends on the interval only).
-  const auto allowance = [&](std::size_t j, double h) {
-    Allowed al = conservative ? intervals[j % per_lap].conservative : intervals[j % per_lap].relaxed;
+  // Each interval's allowance with its caps clipped to the slopes for their own range.
+  std::vector<Allowed> allow(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double h = s[j + 1] - s[j];
+    Allowed& al = allow[j];
+    al = conservative ? intervals[j % per_lap].conservative : intervals[j % per_lap].relaxed;
     const double top = al.top(h), low = conservative ? std::max(0.0, al.bottom(h)) : (floor.empty() ? 0.0 : floor[j]);
     al.clip(h, al.slopes(low, top));
-    return al;
-  };
+  }
   // Each curve takes the slope allowed for the x it can reach on the interval: from where it
-  // enters up to that plus the largest slope there times the length (so the ranges of the
-  // axis limits hold: the curve never leaves them); the caps are clipped to the slopes for
-  // their own range.
+  // enters (`enter`) up to that plus the largest slope there times the length, so the ranges of
+  // the axis limits hold (the curve never leaves them).
+  const auto curve_slopes = [&](std::size_t j, double enter, bool rising) {
+    const double h = s[j + 1] - s[j];
+    const Allowed& al = allow[j];
+    const double top = al.top(h), low = conservative ? std::min(enter, top) : (floor.empty() ? 0.0 : floor[j]);
+    const Allowed::Slopes widest = al.slopes(low, conservative ? low : top);
+    const double reach = std::min(top, enter + (rising ? widest.rise : widest.fall) * h);
+    return al.slopes(low, reach);
+  };
   std::vector<double> forward(n + 1), backward(n + 1);
   std::vector<Allowed::Slopes> rise(n), fall(n);
   forward[0] = knot_cap[0];
   for (std::size_t j = 0; j < n; ++j) {
     const double h = s[j + 1] - s[j];
-    const Allowed al = allowance(j, h);
-    const double top = al.top(h), low = al.conservative ? std::min(forward[j], top) : (floor.empty() ? 0.0 : floor[j]);
-    const double from = al.conservative ? std::min(forward[j], top) : low;
-    const double steepest = al.slopes(from, al.conservative ? from : top).rise;
-    const double reach = std::min(top, forward[j] + steepest * h);
-    rise[j] = al.slopes(al.conservative ? from : low, reach);
-    forward[j + 1] = std::min({forward[j] + rise[j].rise * h, al.cap(h), knot_cap[j + 1]});
+    rise[j] = curve_slopes(j, forward[j], true);
+    forward[j + 1] = std::min({forward[j] + rise[j].rise * h, allow[j].cap(h), knot_cap[j + 1]});
   }
   backward[n] = knot_cap[n];
   for (std::size_t j = n; j-- > 0;) {
     const double h = s[j + 1] - s[j];
-    const Allowed al = allowance(j, h);
-    const double top = al.top(h), low = al.conservative ? std::min(backward[j + 1], top) : (floor.empty() ? 0.0 : floor[j]);
-    const double steepest = al.slopes(low, al.conservative ? low : top).fall;
-    const double reach = std::min(top, backward[j + 1] + steepest * h);
-    fall[j] = al.slopes(low, reach);
-    backward[j] = std::min({backward[j + 1] + fall[j].fall * h, al.cap(0.0), knot_cap[j]});
+    fall[j] = curve_slopes(j, backward[j + 1], false);
+    backward[j] = std::min({backward[j + 1] + fall[j].fall * h, allow[j].cap(0.0), knot_cap[j]});
   }
   Solution out;
   out.interval_time.resize(n);
@@ -463,7 +456,7 @@ Solution solve(const std::vector<double>& s, const std::vector<Interval>& interv
   double t = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
     const double a = s[j], h = s[j + 1] - s[j], g = std::max(rise[j].rise, fall[j].fall);
-    const Allowed al = allowance(j, h);
+    const Allowed& al = allow[j];
     // The lines over ds in [0, h]: the caps, the rise from the forward value, the fall to the
     // backward one; x is their minimum, linear between their crossings.
     std::array<CapLine, kMaxLines + 2> lines;
@@ -474,7 +467,7 @@ Solution solve(const std::vector<double>& s, const std::vector<Interval>& interv
       lines[count++] = {forward[j], rise[j].rise, rise[j].rise_by, rise[j].rise_axis};
       lines[count++] = {backward[j + 1] + fall[j].fall * h, -fall[j].fall, fall[j].fall_by, fall[j].fall_axis};
     } else {  // no slope limit (a relaxed problem without one): only the ends are held
-      lines[count++] = {std::min(forward[j], backward[j + 1]) , 0.0, al.slope_by, al.slope_axis};
+      lines[count++] = {std::min(forward[j], backward[j + 1]), 0.0, LimitKind::a_max, -1};
     }
     const auto x_at = [&](double ds) {
       double x = kInf;

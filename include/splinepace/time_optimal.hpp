@@ -47,7 +47,7 @@ struct MachineLimits {
 };
 
 /// Which limit sets the cap or the slope of an interval.
-enum class LimitKind { v_max, a_max, a_normal, axis_v, axis_a, stop, start, end };
+enum class LimitKind { v_max, a_max, a_normal, axis_v, axis_a, stop };
 const char* limit_name(LimitKind kind);
 
 /// A piece of the profile: from arc length s0 to s1 (of the travelled distance, laps included),
