@@ -263,16 +263,16 @@ void place_run(const ArcLengthTable<D>& tab, const Setups& setup, std::size_t r,
   // near cusp, singularities on either side and at either end of the widest accepted panel,
   // both rules within 1.3e-14 of the gap's length, Hermite's within 1.3e-15. Longer gaps (few
   // targets in the panel) take the 8-point rule.
-  double widest = 0.0;
+  unsigned wide = 0;  // (a flag, not the widest gap: a maximum of doubles keeps the loop scalar)
   for (std::size_t i = 0; i < padded; ++i) {
     const double h = knots[i + 1] - knots[i];
-    widest = std::max(widest, std::fabs(h));
+    wide |= static_cast<unsigned>(std::fabs(h) > 0.125 * width);
     local[i] = h * (0.5 * (v0[i] + v0[i + 1]) +
                     h * ((1.0 / 9.0) * (v1[i] - v1[i + 1]) +
                          h * ((1.0 / 72.0) * (v2[i] + v2[i + 1]) +
                               h * ((1.0 / 1008.0) * (v3[i] - v3[i + 1]) + h * (1.0 / 30240.0) * (v4[i] + v4[i + 1])))));
   }
-  if (widest > 0.125 * width)
+  if (wide)
     for (std::size_t i = 0; i < count; ++i)
       if (std::fabs(knots[i + 1] - knots[i]) > 0.125 * width) local[i] = gauss_arc_length(seg, knots[i], knots[i + 1]);
   for (std::size_t i = 1; i < count; ++i) local[i] += local[i - 1];  // arc length from the panel start
@@ -321,10 +321,21 @@ void place_run(const ArcLengthTable<D>& tab, const Setups& setup, std::size_t r,
       accepted[i] = step(t1, local[i] + gauss4_arc_length(seg, seed, t1) - (targets[i] - s_a), g * iv, w1, w2,
                          3.0 * (d23 - w1 * w2) * iv, iv, param[i], residual[i]);
     }
+  // The positions and arc lengths in a loop that vectorizes, then the samples' stores.
+  alignas(64) std::array<double, max_panel_block> length;
+  alignas(64) std::array<std::array<double, max_panel_block>, D> point;
+  for (std::size_t i = 0; i < padded; ++i) {
+    const double t = param[i];
+    for (std::size_t c = 0; c < D; ++c)
+      point[c][i] = ((seg.a[3][c] * t + seg.a[2][c]) * t + seg.a[1][c]) * t + seg.a[0][c];  // position(seg, t)
+    length[i] = s_a + ((target[i] - s_a) + residual[i]);
+  }
   for (std::size_t i = 0; i < count; ++i) {
     const double t = param[i];
     redo[i] = !accepted[i];
-    out[i] = {seg_index, t, knot + t, position(seg, t), s_a + ((targets[i] - s_a) + residual[i]), targets[i]};
+    Vec<D> p;
+    for (std::size_t c = 0; c < D; ++c) p[c] = point[c][i];
+    out[i] = {seg_index, t, knot + t, p, length[i], target[i]};
   }
 }
 
