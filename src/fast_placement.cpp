@@ -7,6 +7,7 @@
 #include <string>
 
 #include "kernels/kernels.hpp"
+#include "sorted_targets.hpp"
 #include "splinepace/error.hpp"
 
 namespace splinepace {
@@ -310,11 +311,13 @@ void FastInverse<D>::place_sorted(std::span<const double> targets, std::span<Sam
   const double total = table_->path_length();
   const std::size_t n = targets.size(), pieces = start_.size();
   if (n == 0) return;
-  if (!(targets[0] >= 0.0) || !(targets[n - 1] <= total))
-    throw Error(ErrorCode::invalid_argument, "place_sorted: targets must lie in [0, path length]");
-  unsigned decreasing = 0;  // one pass without branches (it vectorizes)
-  for (std::size_t j = 1; j < n; ++j) decreasing |= static_cast<unsigned>(!(targets[j] >= targets[j - 1]));
-  if (decreasing) throw Error(ErrorCode::invalid_argument, "place_sorted: targets must be non-decreasing");
+  if (!detail::sorted_within(targets, total)) {  // one pass without branches; the exact checks after
+    if (!(targets[0] >= 0.0) || !(targets[n - 1] <= total))
+      throw Error(ErrorCode::invalid_argument, "place_sorted: targets must lie in [0, path length]");
+    for (std::size_t j = 1; j < n; ++j)
+      if (!(targets[j] >= targets[j - 1]))
+        throw Error(ErrorCode::invalid_argument, "place_sorted: targets must be non-decreasing");
+  }
   std::size_t k = 0;
   // From the first target's piece (a binary search): a caller streaming chunks of a long
   // run would otherwise walk the pieces from the start for every chunk.

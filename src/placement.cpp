@@ -9,6 +9,7 @@
 
 #include "kernels/kernels.hpp"
 #include "parallel_ranges.hpp"
+#include "sorted_targets.hpp"
 #include "splinepace/error.hpp"
 
 namespace splinepace {
@@ -155,12 +156,8 @@ template <int D>
 void place_exact_sorted(const ArcLengthTable<D>& table, std::span<const double> targets, std::span<Sample<D>> out) {
   if (out.size() != targets.size()) throw Error(ErrorCode::invalid_argument, "place_exact_sorted: out has the wrong size");
   const double total = table.path_length();
-  // Passes without branches (they vectorize), the message only when something is wrong.
-  unsigned bad = 0;
-  for (const double t : targets)
-    bad |= static_cast<unsigned>(t < 0.0) | static_cast<unsigned>(t > total) | static_cast<unsigned>(t != t);
-  for (std::size_t k = 1; k < targets.size(); ++k) bad |= static_cast<unsigned>(targets[k] < targets[k - 1]);
-  if (bad)
+  // One pass without branches; the exact checks, for the message, only when it fails.
+  if (!detail::sorted_within(targets, total))
     for (std::size_t k = 0; k < targets.size(); ++k) {
       if (!(targets[k] >= 0.0 && targets[k] <= total))
         throw Error(ErrorCode::invalid_argument, "target arc length " + std::to_string(targets[k]) + " outside [0, " +

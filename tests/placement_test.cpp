@@ -1,11 +1,16 @@
 #include "splinepace/placement.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <iterator>
+#include <random>
 
 #include "splinepace/error.hpp"
+#include "splinepace/fast_placement.hpp"
 #include "splinepace/rules.hpp"
 #include "test_support.hpp"
 
@@ -266,4 +271,60 @@ TEST(PlaceExactSorted, RefusesDecreasingTargetsAndAWrongSize) {
   const std::vector<double> shuffled{1.0, 0.5, 2.0};
   const auto any = place_exact(table, shuffled);
   EXPECT_NEAR(any[1].s, 0.5, 1e-15);
+}
+
+// The batches' check of their targets (one pass on bit patterns, then the exact checks for the
+// message) against the plain definition, on targets made to break it every way: below 0, -0,
+// past the end, one ulp past it, NaN, infinity, a step back, equal neighbours.
+TEST(PlaceSorted, ChecksTargetsAsTheDefinitionDoes) {
+  const auto spline = fit_cubic_spline<2>(test::to_vecs<2>(reference::random_walk(12, 2, 3, 2.0)), {});
+  const ArcLengthTable<2> table(spline);
+  const double L = table.path_length();
+  const FastInverse<2> inverse(table, 1e-9 * L);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double odd[] = {-1.0, -0.0, 0.0, L, std::nextafter(L, 2 * L), 2 * L, std::nan(""), -std::nan(""),
+                        HUGE_VAL, -HUGE_VAL, -DBL_MIN, DBL_MIN};
+  int refused = 0, accepted = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<double> targets(1 + rng() % 40);
+    for (double& t : targets) t = unit(rng) * L;
+    std::sort(targets.begin(), targets.end());
+    for (int change = static_cast<int>(rng() % 3); change-- > 0;) {
+      const std::size_t k = rng() % targets.size();
+      targets[k] = rng() % 2 ? odd[rng() % std::size(odd)] : (k > 0 ? targets[k - 1] : 0.0);
+    }
+    bool ok = true;
+    for (std::size_t k = 0; k < targets.size(); ++k)
+      ok = ok && targets[k] >= 0.0 && targets[k] <= L && (k == 0 || targets[k] >= targets[k - 1]);
+    std::vector<Sample<2>> out(targets.size());
+    for (int method = 0; method < 2; ++method) {
+      const auto run = [&] {
+        if (method == 0) place_exact_sorted<2>(table, targets, out);
+        else inverse.place_sorted(targets, out);
+      };
+      if (ok) {
+        ASSERT_NO_THROW(run()) << trial;
+        for (std::size_t k = 0; k < targets.size(); ++k) ASSERT_TRUE(std::isfinite(out[k].t)) << trial;
+      } else {
+        ASSERT_THROW(run(), Error) << trial;
+      }
+    }
+    (ok ? accepted : refused) += 1;
+  }
+  EXPECT_GT(accepted, 200);  // both kinds well represented
+  EXPECT_GT(refused, 200);
+  // The messages name what is wrong.
+  std::vector<Sample<2>> two(2);
+  const std::vector<double> back{1.0, 0.5}, negative{-1.0, 0.5}, nan{0.5, std::nan("")};
+  EXPECT_THAT([&] { place_exact_sorted<2>(table, back, two); },
+              ::testing::ThrowsMessage<Error>(::testing::HasSubstr("targets must not decrease (target 2)")));
+  EXPECT_THAT([&] { place_exact_sorted<2>(table, negative, two); },
+              ::testing::ThrowsMessage<Error>(::testing::HasSubstr("target arc length -1.000000 outside [0, ")));
+  EXPECT_THAT([&] { place_exact_sorted<2>(table, nan, two); },
+              ::testing::ThrowsMessage<Error>(::testing::HasSubstr("target arc length nan outside [0, ")));
+  EXPECT_THAT([&] { inverse.place_sorted(back, two); },
+              ::testing::ThrowsMessage<Error>(::testing::HasSubstr("targets must be non-decreasing")));
+  EXPECT_THAT([&] { inverse.place_sorted(negative, two); },
+              ::testing::ThrowsMessage<Error>(::testing::HasSubstr("targets must lie in [0, path length]")));
 }

@@ -2,9 +2,11 @@
 #include "sampler.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string_view>
 
 #include "names.hpp"
@@ -275,6 +277,22 @@ void WalkSampler<D>::add_extras(std::size_t k, const Placement& p, Sample<D>& s,
   x.velocity = unit_tangent(f_.spline, s) * x.speed;
 }
 
+namespace {
+
+/// The largest |s - L| of the samples, in four running maxima: one chain of dependent maxima
+/// costs a few cycles a sample, and a maximum of doubles does not vectorize (NaN's order).
+template <int D>
+double largest_deviation(std::span<const Sample<D>> s) {
+  std::array<double, 4> w{};
+  std::size_t j = 0;
+  for (; j + 4 <= s.size(); j += 4)
+    for (std::size_t i = 0; i < 4; ++i) w[i] = std::max(w[i], std::fabs(s[j + i].s - s[j + i].target));
+  for (; j < s.size(); ++j) w[0] = std::max(w[0], std::fabs(s[j].s - s[j].target));
+  return std::max(std::max(w[0], w[1]), std::max(w[2], w[3]));
+}
+
+}  // namespace
+
 // One block: locate the targets, place them in one batch when they do not decrease (one at a
 // time otherwise), each block with a fresh march, then add the extras.
 template <int D>
@@ -328,9 +346,8 @@ double WalkSampler<D>::fill(Scratch<D>& sc, std::size_t first, std::size_t n, Ch
     ExactPlacer<D> placer(table);
     for (std::size_t j = 0; j < n; ++j) out[j] = placer.place(in[j]);
   }
-  double worst = 0.0;  // (the fast method's s is the target unless verified)
-  if (!fast_ || verify_)
-    for (std::size_t j = 0; j < n; ++j) worst = std::max(worst, std::fabs(out[j].s - out[j].target));
+  // (the fast method's s is the target unless verified)
+  const double worst = !fast_ || verify_ ? largest_deviation<D>(out) : 0.0;
   if (columns)
     for (std::size_t j = 0; j < n; ++j) {
       Extras<D> x;
