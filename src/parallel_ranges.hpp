@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <exception>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -16,24 +17,33 @@ inline unsigned range_count(std::size_t n, unsigned threads, std::size_t least) 
   return static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / least)));
 }
 
-/// Runs work(w, begin, end) for the `ranges` contiguous ranges of [0, n), on as many threads
-/// (on the caller's alone for one range); rethrows the first range's exception, if any.
+/// Runs work(w, begin, end) for the `ranges` contiguous ranges of [0, n): range 0 on the caller's
+/// thread, each other on a thread of its own (a thread's start costs a millisecond or more on a
+/// virtual machine whose other core sleeps: the caller works meanwhile); rethrows the first
+/// range's exception, if any.
 template <class Work>
 void run_ranges(std::size_t n, unsigned ranges, Work work) {
+  std::vector<std::exception_ptr> errors(std::max(ranges, 1u));
+  const auto run = [&](unsigned w) {
+    try {
+      work(w, n * w / ranges, n * (w + 1) / ranges);
+    } catch (...) {
+      errors[w] = std::current_exception();
+    }
+  };
   if (ranges <= 1) {
     work(0u, std::size_t{0}, n);
     return;
   }
   std::vector<std::thread> pool;
-  std::vector<std::exception_ptr> errors(ranges);
-  for (unsigned w = 0; w < ranges; ++w)
-    pool.emplace_back([&, w] {
-      try {
-        work(w, n * w / ranges, n * (w + 1) / ranges);
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
+  for (unsigned w = 1; w < ranges; ++w) {
+    try {
+      pool.emplace_back(run, w);
+    } catch (const std::system_error&) {  // no more threads (or none, as in a browser): the caller's
+      run(w);
+    }
+  }
+  run(0);
   for (auto& t : pool) t.join();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
