@@ -741,7 +741,19 @@ typename TimeOptimalProfile<D>::Peaks TimeOptimalProfile<D>::peaks() const {
   return k;
 }
 
+template <int D>
+double speed_limit(const CubicSpline<D>& spline, SegmentParam at, const MachineLimits& limits) {
+  if (!(at.segment < spline.segments().size() && at.t >= 0.0 && at.t <= spline.segments()[at.segment].h))
+    throw Error(ErrorCode::invalid_argument, "speed_limit: segment " + std::to_string(at.segment) + ", t = " +
+                                                 std::to_string(at.t) + " is not on the spline");
+  const double an = limits.a_normal ? *limits.a_normal : (limits.a_max ? *limits.a_max : kInf);
+  const std::array<double, kMaxLines> terms = terms_at(spline.segments()[at.segment], at.t, limits, an);
+  return std::sqrt(*std::min_element(terms.begin(), terms.end()));
+}
+
 template class TimeOptimalProfile<2>;
 template class TimeOptimalProfile<3>;
+template double speed_limit<2>(const CubicSpline<2>&, SegmentParam, const MachineLimits&);
+template double speed_limit<3>(const CubicSpline<3>&, SegmentParam, const MachineLimits&);
 
 }  // namespace splinepace

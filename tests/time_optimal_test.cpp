@@ -1,7 +1,6 @@
 // Tests of the time-optimal profile (time_optimal.hpp): closed forms, and every limit between
 // samples by difference quotients on random curves (a difference quotient is an average of the
 // derivative over its window, so it cannot exceed a bound that holds at every instant).
-// Draft on branch wip/limits: not yet in tests/CMakeLists.txt.
 #include "splinepace/time_optimal.hpp"
 
 #include <gtest/gtest.h>
@@ -90,6 +89,46 @@ TEST(TimeOptimal, EachAxisVelocityLimitBinds) {
     const double want = L / v + v;  // accelerate at 1 to v and back: v^2 / A <= L
     EXPECT_NEAR(p.duration(), want, 1e-9 * want) << axis;
   }
+}
+
+// The limit curve: v-max on a line; sqrt(AN / kappa) on a circle, and sqrt(A_y / |c_y|) for the
+// y axis's acceleration at its top (c = -N kappa there), with kappa and c from the segment's
+// derivatives; an axis limit X / |T_x| on a diagonal; off the spline, an error.
+TEST(TimeOptimal, SpeedLimitIsTheLimitCurve) {
+  const CubicSpline<2> straight = line(10.0);
+  MachineLimits m;
+  m.v_max = 3.0;
+  m.a_max = 1.0;
+  EXPECT_EQ(speed_limit(straight, {0, 2.5}, m), 3.0);
+  std::vector<std::vector<double>> pts;
+  const double R = 10.0;
+  for (int i = 0; i < 48; ++i) pts.push_back({R * std::cos(2 * M_PI * i / 48), R * std::sin(2 * M_PI * i / 48)});
+  FitOptions<2> o;
+  o.end = EndCondition::periodic;
+  const CubicSpline<2> circle = fit_cubic_spline<2>(test::to_vecs<2>(pts), o);
+  m.v_max = 100.0;
+  m.a_normal = 2.0;
+  // At the knot at 90 degrees, (0, R): the curvature and c from the segment's derivatives
+  // (the spline's own, a little above 1/R at a knot: within 2e-3 of it).
+  const Segment<2>& seg = circle.segments()[12];
+  const Vec2 d1 = seg.first_derivative(0.0), d2 = seg.second_derivative(0.0);
+  const double speed = std::hypot(d1[0], d1[1]);
+  const double kappa = std::fabs(d1[0] * d2[1] - d1[1] * d2[0]) / (speed * speed * speed);
+  const double cy = (d2[1] - d1[1] * (d1[0] * d2[0] + d1[1] * d2[1]) / (speed * speed)) / (speed * speed);
+  ASSERT_NEAR(kappa, 1.0 / R, 2e-3 / R);
+  const SegmentParam top{12, 0.0};
+  EXPECT_NEAR(speed_limit(circle, top, m), std::sqrt(2.0 / kappa), 1e-12 * std::sqrt(2.0 * R));
+  m.a_normal = 1e9;
+  m.axis_a_max = {1e9, 0.5};
+  EXPECT_NEAR(speed_limit(circle, top, m), std::sqrt(0.5 / std::fabs(cy)), 1e-12 * std::sqrt(0.5 * R));
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  const CubicSpline<2> diagonal = fit_cubic_spline<2>(test::to_vecs<2>({{0, 0}, {5 * c, 5 * s}, {10 * c, 10 * s}}), {});
+  MachineLimits d;
+  d.v_max = 100.0;
+  d.a_max = 1.0;
+  d.axis_v_max = {1.0, 100.0};
+  EXPECT_NEAR(speed_limit(diagonal, {1, 1.0}, d), 1.0 / c, 1e-12);
+  EXPECT_THROW(speed_limit(diagonal, {7, 0.0}, d), Error);
 }
 
 TEST(TimeOptimal, LimitsHoldBetweenSamplesOnRandomCurves) {

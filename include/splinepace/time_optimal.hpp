@@ -71,6 +71,15 @@ struct LimitPeak {
   double value = 0.0, s = 0.0;
 };
 
+/// The limit curve at a point of the path: the largest speed the velocity-type limits allow there
+/// with no tangential acceleration, min(v_max, sqrt(a_normal / kappa), axis_v_max_i / |T_i|,
+/// sqrt(axis_a_max_i / |c_i|)) with c = d^2p/ds^2 (a term whose limit is not given, or whose
+/// geometry vanishes, does not bind). Exact geometry at the point; the profile's speed stays
+/// under it at every instant (its caps bound these terms from below over each interval).
+/// @throws Error (invalid_argument) for a segment or parameter off the spline.
+template <int D>
+double speed_limit(const CubicSpline<D>& spline, SegmentParam at, const MachineLimits& limits);
+
 template <int D>
 class TimeOptimalProfile {
  public:
