@@ -448,7 +448,7 @@ TEST_F(Cli, SpeedRuleWithFeatures) {
   const auto rows = csv_rows(slurp(path("v.csv")));
   ASSERT_EQ(rows.size(), 32u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"k", "segment", "t", "tau", "x", "y", "s", "L", "time", "speed", "accel",
-                                               "vx", "vy"}));
+                                               "vx", "vy", "a_normal"}));
   EXPECT_EQ(rows[31][8], "1");  // D = (M - 1) / F = 1 s
   // Equal time steps: ds / v must be about constant. With v from the same expression at
   // the sample, the step's ds / v(mid) agrees to the first order of the step: a loose check

@@ -73,7 +73,7 @@ TEST(JobRun, ColumnsAreTheCsvsAndTheSelectionIsChecked) {
   const std::vector<job::Column> want{job::Column::k,    job::Column::segment, job::Column::t,     job::Column::tau,
                                       job::Column::x,    job::Column::y,       job::Column::s,     job::Column::L,
                                       job::Column::time, job::Column::speed,   job::Column::accel, job::Column::vx,
-                                      job::Column::vy};
+                                      job::Column::vy,   job::Column::a_normal};
   EXPECT_EQ(all.columns, want);
   (void)job::run_sample(spec_of({{"count", "100"}, {"fps", "30"}, {"columns", "time,x,y"}}), d, some);
   EXPECT_EQ(some.columns, (std::vector<job::Column>{job::Column::time, job::Column::x, job::Column::y}));

@@ -102,3 +102,47 @@ TEST_F(Cli, LimitsStopAtACornerOfAPath) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NEAR(nlohmann::json::parse(r.out)["limits"]["traversal_time"].get<double>(), 18.0, 1e-9 * 18.0);
 }
+
+// The a_normal and v_limit columns: a_normal is v^2 kappa, checked against the curvature of the
+// circle through three consecutive samples (an independent estimate, off by O((kappa h)^2) of
+// the value: kappa h is below 0.01 here, chords h <= 0.02); every sample's speed is under the
+// limit curve and a_normal within its limit (to rounding, 1e-9); the limit curve is v-max
+// wherever the curvature allows it.
+TEST_F(Cli, LimitsColumnsGiveTheNormalAccelerationAndTheLimitCurve) {
+  const double an = 0.02, vmax = 2.0;
+  const Result r = run({"sample", "--in", figure8(), "--rule", "limits", "--v-max", "2", "--a-max", "0.05", "--a-normal",
+                        "0.02", "--fps", "100", "--columns", "time,segment,x,y,speed,a_normal,v_limit"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(r.out);
+  const auto x = column(rows, "x"), y = column(rows, "y"), v = column(rows, "speed"), a = column(rows, "a_normal"),
+             lim = column(rows, "v_limit"), seg = column(rows, "segment");
+  ASSERT_GT(x.size(), 1000u);
+  // The estimate's own rounding: positions off by delta (a few ulps of the coordinates) move
+  // kappa by about 8 delta / h^2, so a = v^2 kappa by 8 delta / dt^2 (h = v dt).
+  double scale = 0.0;
+  for (std::size_t k = 0; k < x.size(); ++k) scale = std::max({scale, std::fabs(x[k]), std::fabs(y[k])});
+  const double dt = 0.01, rounding = 8.0 * (16 * 2.2e-16 * scale) / (dt * dt);
+  std::size_t compared = 0, bound_by_curvature = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    EXPECT_LE(v[k], lim[k] * (1 + 1e-9)) << k;
+    EXPECT_LE(a[k], an * (1 + 1e-9)) << k;
+    EXPECT_LE(lim[k], vmax * (1 + 1e-15)) << k;
+    if (lim[k] < vmax) ++bound_by_curvature;
+    // (Not next to the last sample, whose interval is shorter, nor across a data point, where
+    // the curvature's slope jumps: there the circle's estimate is only first order.)
+    if (k == 0 || k + 2 >= x.size() || v[k] < 0.05 || seg[k - 1] != seg[k + 1]) continue;
+    // The circle through samples k-1, k, k+1: kappa = 4 area / (product of the sides).
+    const double ax = x[k - 1] - x[k], ay = y[k - 1] - y[k], bx = x[k + 1] - x[k], by = y[k + 1] - y[k];
+    const double area2 = std::fabs(ax * by - ay * bx);
+    const double sides = std::hypot(ax, ay) * std::hypot(bx, by) * std::hypot(bx - ax, by - ay);
+    const double kappa = 2.0 * area2 / sides;
+    EXPECT_NEAR(a[k], v[k] * v[k] * kappa, 1e-4 * v[k] * v[k] * kappa + rounding) << k;
+    ++compared;
+  }
+  EXPECT_GT(compared, 1000u);
+  EXPECT_GT(bound_by_curvature, 100u);  // the a-normal limit shapes the curve somewhere
+  // Without a time axis of its own a run has no v_limit; other runs with one have a_normal.
+  const Result other = run({"sample", "--in", figure8(), "--count", "20", "--fps", "10", "--columns", "v_limit"});
+  EXPECT_NE(other.status, 0);
+  EXPECT_NE(other.err.find("no column 'v_limit' (it is the limits rule's (--rule limits))"), std::string::npos) << other.err;
+}

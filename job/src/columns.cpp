@@ -9,8 +9,9 @@ namespace splinepace::job {
 namespace {
 
 constexpr std::array<std::string_view, column_count> kNames{
-    "k",  "segment", "t",  "tau", "x",  "y",  "z",  "s",  "L",  "lap", "time", "speed", "accel", "vx",
-    "vy", "vz",      "qw", "qx",  "qy", "qz", "tx", "ty", "tz", "ux",  "uy",   "uz",    "heading", "path"};
+    "k",  "segment", "t",       "tau",     "x",  "y",  "z",  "s",  "L",  "lap", "time", "speed", "accel", "vx", "vy",
+    "vz", "a_normal", "v_limit", "qw",      "qx", "qy", "qz", "tx", "ty", "tz",  "ux",   "uy",    "uz",    "heading",
+    "path"};
 // The names --columns takes (path is not one: many paths always have it).
 constexpr std::size_t kNameable = column_count - 1;
 
@@ -26,8 +27,10 @@ std::vector<Column> ColumnSet::all() const {
     const Column c = static_cast<Column>(i);
     const bool third = c == Column::z || c == Column::vz;
     const bool timed = c == Column::time || c == Column::speed || c == Column::accel || c == Column::vx ||
-                       c == Column::vy || c == Column::vz;
-    if ((third && dimension != 3) || (c == Column::lap && !lap) || (timed && !kinematics)) continue;
+                       c == Column::vy || c == Column::vz || c == Column::a_normal;
+    if ((third && dimension != 3) || (c == Column::lap && !lap) || (timed && !kinematics) ||
+        (c == Column::v_limit && !limits))
+      continue;
     const bool quaternion = c == Column::qw || c == Column::qx || c == Column::qy || c == Column::qz;
     const bool vector = c >= Column::tx && c <= Column::uz;
     if ((quaternion && !(frames && dimension == 3)) || (vector && !(frame_vectors && dimension == 3)) ||
@@ -54,7 +57,7 @@ std::vector<Column> parse_columns(std::string_view list, const ColumnSet& availa
     if (it == kNames.begin() + kNameable)
       usage_error("--columns: unknown column '" + std::string(name) +
                   "'; the columns are k, segment, t, tau, x, y, z, s, L, lap, time, speed, accel, vx, vy, vz, "
-                  "qw, qx, qy, qz, tx, ty, tz, ux, uy, uz, heading");
+                  "a_normal, v_limit, qw, qx, qy, qz, tx, ty, tz, ux, uy, uz, heading");
     const Column c = static_cast<Column>(it - kNames.begin());
     if (!available.has(c)) {
       const bool quaternion = c >= Column::qw && c <= Column::qz, vector = c >= Column::tx && c <= Column::uz;
@@ -64,6 +67,7 @@ std::vector<Column> parse_columns(std::string_view list, const ColumnSet& availa
           : quaternion                      ? (available.frames ? "the input is 2D (its frame is the heading)" : "there is no --frame")
           : vector ? (available.dimension != 3 ? "the input is 2D" : "there is no --frame-vectors")
           : c == Column::heading ? (available.frames ? "the input is 3D (its frames are qw, qx, qy, qz)" : "there is no --frame")
+          : c == Column::v_limit ? "it is the limits rule's (--rule limits)"
                                  : "there is no time axis (--fps or --duration)";
       usage_error("--columns: this run has no column '" + std::string(name) + "' (" + why + ")");
     }

@@ -249,8 +249,7 @@ nlohmann::json ManyRun::run() {
   if (spec_.method.method == Method::paper && dimension == 3)
     usage_error(paths.front().source + ": the paper's method (its implicit form, eq. (2), needs 2D; use --method "
                                        "exact) is defined for planar curves only; this input is 3D");
-  columns_ = {dimension, spec_.laps > 1, spec_.duration.has_value() || spec_.fps.has_value(), true,
-              spec_.frame.mode.has_value(), spec_.frame.vectors};
+  columns_ = run_columns(spec_, dimension, true);
   const std::vector<Column> selection = output_columns(spec_, columns_);
   keep_ = sink_.wants_samples();
   pool_.run([&](unsigned part) { plans_[part].emplace(make_plan(spec_)); });

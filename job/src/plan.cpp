@@ -177,6 +177,12 @@ nlohmann::json rule_summary(const SampleSpec& spec, const Plan& plan) {
   return j;
 }
 
+ColumnSet run_columns(const SampleSpec& spec, int dimension, bool many) {
+  const bool limits = std::holds_alternative<LimitsRule>(spec.rule);
+  return {dimension, spec.laps > 1, spec.duration.has_value() || spec.fps.has_value() || limits, many,
+          spec.frame.mode.has_value(), spec.frame.vectors, limits};
+}
+
 nlohmann::json time_summary(const SampleSpec& spec, const Timing& timing, const char* kinematics) {
   if (!timing.duration) return nullptr;
   return {{"duration", *timing.duration},

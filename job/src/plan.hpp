@@ -13,6 +13,7 @@
 #include "splinepace/easing.hpp"
 #include "splinepace/expr/speed_expression.hpp"
 #include "splinepace/input_data.hpp"
+#include "splinepace/job/columns.hpp"
 #include "splinepace/job/path.hpp"
 #include "splinepace/job/sample_spec.hpp"
 #include "splinepace/motion.hpp"
@@ -68,6 +69,10 @@ Motion limits_motion(const TimeOptimalProfile<D>& profile, const Timing& timing)
 const NumberColumn* rule_file(const Rule& rule);
 
 nlohmann::json rule_summary(const SampleSpec& spec, const Plan& plan);
+/// The columns a run of `spec` has on paths of `dimension` (`many`: a run over many paths): a
+/// time axis with --duration or --fps and always for the limits rule (defined in time).
+ColumnSet run_columns(const SampleSpec& spec, int dimension, bool many);
+
 /// null without a time axis; `kinematics` says how speed and acceleration were found.
 nlohmann::json time_summary(const SampleSpec& spec, const Timing& timing, const char* kinematics = nullptr);
 

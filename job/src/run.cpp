@@ -155,8 +155,7 @@ std::size_t sample_count(const SampleSpec& spec) {
 void validate(const SampleSpec& spec) { (void)make_plan(spec); }
 
 std::vector<Column> sample_columns(const SampleSpec& spec, int dimension, bool many) {
-  return output_columns(spec, {dimension, spec.laps > 1, spec.duration.has_value() || spec.fps.has_value(), many,
-                               spec.frame.mode.has_value(), spec.frame.vectors});
+  return output_columns(spec, run_columns(spec, dimension, many));
 }
 
 nlohmann::json run_sample(const SampleSpec& spec, const PointData& points, SampleSink& sink) {

@@ -11,6 +11,7 @@
 
 #include "names.hpp"
 #include "splinepace/error.hpp"
+#include "splinepace/measures.hpp"
 #include "splinepace/job/run.hpp"
 #include "usage.hpp"
 
@@ -92,6 +93,8 @@ void ChunkColumns::set(std::size_t i, std::size_t k, const Sample<D>& s, const E
   put(Column::vx, x.velocity[0]);
   put(Column::vy, x.velocity[1]);
   if constexpr (D == 3) put(Column::vz, x.velocity[2]);
+  put(Column::a_normal, x.a_normal);
+  put(Column::v_limit, x.v_limit);
   if constexpr (D == 3) {
     put(Column::qw, x.q.w);
     put(Column::qx, x.q.x);
@@ -275,6 +278,9 @@ void WalkSampler<D>::add_extras(std::size_t k, const Placement& p, Sample<D>& s,
     std::tie(x.speed, x.accel) = differenced(dist, k - 1, count(), duration / count_1);
   }
   x.velocity = unit_tangent(f_.spline, s) * x.speed;
+  const SegmentParam at{s.segment, s.t};
+  x.a_normal = x.speed * x.speed * curvature(f_.spline, at);
+  if (const auto* limits = std::get_if<LimitsRule>(&spec_.rule)) x.v_limit = speed_limit(f_.spline, at, limits->limits);
 }
 
 namespace {
@@ -495,6 +501,7 @@ double PaperSampler::fill(Scratch<2>&, std::size_t first, std::size_t n, ChunkCo
         std::tie(x.speed, x.accel) = differenced(s_of, k, m, duration / static_cast<double>(m - 1));
       }
       x.velocity = unit_tangent(f_.spline, s) * x.speed;
+      x.a_normal = x.speed * x.speed * curvature(f_.spline, SegmentParam{s.segment, s.t});
     }
     columns->set(offset + i, k + 1, s, x, path);
   }

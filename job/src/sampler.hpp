@@ -28,6 +28,8 @@ struct Extras {
   long long lap = 1;
   double time = 0, speed = 0, accel = 0;
   Vec<D> velocity{};
+  double a_normal = 0;  // speed^2 kappa
+  double v_limit = 0;   // the limits rule's limit curve at the sample
   Quaternion q{1.0, 0.0, 0.0, 0.0};  // 3D frames
   Vec3 frame_tangent{}, frame_up{};
   double heading = 0;  // 2D frames
@@ -80,9 +82,7 @@ class WalkSampler {
   WalkSampler(const SampleSpec& spec, const Plan& plan, const Timing& timing, const Fitted<D>& f);
 
   std::size_t count() const { return timing_.count; }
-  ColumnSet columns() const {
-    return {D, laps_ > 1, timing_.duration.has_value(), false, spec_.frame.mode.has_value(), spec_.frame.vectors};
-  }
+  ColumnSet columns() const { return run_columns(spec_, D, false); }
   /// Samples [first, first + n) (0-based, at most placement_block, starting at a multiple of it)
   /// into rows [offset, offset + n) of `columns` (if any) as samples of path `path`; returns their
   /// largest measured |s - L| (0 for the fast method's unverified samples).

@@ -16,11 +16,11 @@
 namespace splinepace::job {
 
 enum class Column : unsigned char {
-  k, segment, t, tau, x, y, z, s, L, lap, time, speed, accel, vx, vy, vz,
+  k, segment, t, tau, x, y, z, s, L, lap, time, speed, accel, vx, vy, vz, a_normal, v_limit,
   qw, qx, qy, qz, tx, ty, tz, ux, uy, uz, heading, path
 };
 
-inline constexpr std::size_t column_count = 28;
+inline constexpr std::size_t column_count = 30;
 
 /// The CSV header name of a column.
 std::string_view column_name(Column c);
@@ -38,6 +38,7 @@ struct ColumnSet {
   bool paths = false;
   bool frames = false;
   bool frame_vectors = false;
+  bool limits = false;  ///< the limits rule: the limit curve's speed at each sample (v_limit)
 
   /// Every column of such a run, in the CSV's order (path first).
   std::vector<Column> all() const;
