@@ -3,6 +3,8 @@
 // samples' difference quotients within the limits, and the errors of bad limits.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -145,4 +147,37 @@ TEST_F(Cli, LimitsColumnsGiveTheNormalAccelerationAndTheLimitCurve) {
   const Result other = run({"sample", "--in", figure8(), "--count", "20", "--fps", "10", "--columns", "v_limit"});
   EXPECT_NE(other.status, 0);
   EXPECT_NE(other.err.find("no column 'v_limit' (it is the limits rule's (--rule limits))"), std::string::npos) << other.err;
+}
+
+// --svg on a limits run: the speed panel holds the speed and the limit curve (one point per
+// sample each), labelled, in units per second; the file parses and renders. Another rule's
+// plot keeps its relative speed.
+TEST_F(Cli, LimitsPlotDrawsTheSpeedUnderTheLimitCurve) {
+  const Result r = run({"sample", "--in", figure8(), "--rule", "limits", "--v-max", "2", "--a-max", "0.05", "--a-normal",
+                        "0.02", "--fps", "1", "--svg", path("limits.svg"), "--summary-only"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::size_t count = nlohmann::json::parse(r.out)["count"];
+  const std::string svg = slurp(path("limits.svg"));
+  EXPECT_NE(svg.find(">limit curve<"), std::string::npos);
+  EXPECT_NE(svg.find(">speed (units / s)<"), std::string::npos);
+  // The limit curve's polyline: red, one vertex per sample.
+  const std::size_t at = svg.find("stroke=\"#d62728\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t open = svg.find("points=\"", at), close = svg.find('"', open + 8);
+  ASSERT_NE(open, std::string::npos);
+  const std::string points = svg.substr(open + 8, close - open - 8);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(points.begin(), points.end(), ',')), count);
+  const std::string xmllint = SPLINEPACE_XMLLINT, rsvg = SPLINEPACE_RSVG;
+  if (!xmllint.empty())
+    EXPECT_EQ(std::system((shell_quote(xmllint) + " --noout " + shell_quote(path("limits.svg"))).c_str()), 0);
+  if (!rsvg.empty())
+    EXPECT_EQ(std::system((shell_quote(rsvg) + " " + shell_quote(path("limits.svg")) + " -o " +
+                           shell_quote(path("limits.png"))).c_str()),
+              0);
+  ASSERT_EQ(run({"sample", "--in", figure8(), "--count", "50", "--fps", "10", "--svg", path("plain.svg"), "--summary-only"})
+                .status,
+            0);
+  const std::string plain = slurp(path("plain.svg"));
+  EXPECT_EQ(plain.find(">limit curve<"), std::string::npos);
+  EXPECT_NE(plain.find(">speed / mean"), std::string::npos);
 }

@@ -116,9 +116,11 @@ std::vector<double> relative_speed(const std::vector<Sample<2>>& samples) {
   return v;
 }
 
-std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<2>>& samples, const std::string& title) {
+std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<2>>& samples, const std::string& title,
+                         const SpeedTrace& trace) {
   io::Panel main = curve_plot(spline, title, 600, 400);
-  const std::vector<double> v = relative_speed(samples);
+  const bool limits = trace.limit.size() == samples.size() && trace.speed.size() == samples.size() && !samples.empty();
+  const std::vector<double> v = limits ? trace.speed : relative_speed(samples);
   const double vmax = *std::max_element(v.begin(), v.end()), vmin = *std::min_element(v.begin(), v.end());
   // A spread below 1e-9 of the mean is rounding, not a change of speed: one colour, a flat panel
   // with its own limits (the axis would otherwise stretch the noise over the panel and label
@@ -135,8 +137,8 @@ std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<
   speed.y = 430;
   speed.width = 600;
   speed.height = 160;
-  speed.axes.xlabel = "arc length s from P1";
-  speed.axes.ylabel = constant ? "speed / mean (constant)" : "speed / mean";
+  speed.axes.xlabel = limits ? "arc length travelled" : "arc length s from P1";
+  speed.axes.ylabel = limits ? "speed (units / s)" : constant ? "speed / mean (constant)" : "speed / mean";
   io::Series sv;
   sv.line = true;
   sv.marker = io::Marker::dot;
@@ -146,9 +148,32 @@ std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<
     sv.x.push_back(samples[k].s);
     sv.y.push_back(v[k]);
   }
-  speed.axes.series.push_back(sv);
-  speed.axes.legend = false;
-  if (constant && !samples.empty())
+  if (limits) {
+    // The speed as a thick line, the limit curve thin on top of it (where a limit holds the
+    // motion the two coincide), both labelled.
+    sv.label = "speed";
+    sv.marker = io::Marker::none;
+    sv.width = 3.0;
+    speed.axes.series.push_back(sv);
+    io::Series lim;
+    lim.line = true;
+    lim.color = "#d62728";
+    lim.width = 1.0;
+    lim.label = "limit curve";
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      lim.x.push_back(samples[k].s);
+      lim.y.push_back(trace.limit[k]);
+    }
+    speed.axes.series.push_back(lim);
+    const double top = *std::max_element(trace.limit.begin(), trace.limit.end());
+    speed.axes.limits = std::array<double, 4>{samples.front().s, samples.back().s, 0.0, 1.08 * top};
+    speed.axes.legend_at = std::array<double, 2>{384, 402};  // beside the curve's legend
+    speed.axes.legend_row = true;
+  } else {
+    speed.axes.series.push_back(sv);
+  }
+  speed.axes.legend = limits;
+  if (constant && !samples.empty() && !limits)
     speed.axes.limits = std::array<double, 4>{samples.front().s, samples.back().s, 0.5, 1.5};
   return io::render_svg(figure_of({main, speed}, 590));
 }

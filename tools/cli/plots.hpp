@@ -31,9 +31,17 @@ io::Figure figure_of(std::vector<io::Panel> panels, double height);
 /// differences of s, one-sided at the ends).
 std::vector<double> relative_speed(const std::vector<Sample<2>>& samples);
 
-/// One run: the curve, the data points, the samples coloured by speed, and a panel of the
-/// relative speed along the path.
-std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<2>>& samples, const std::string& title);
+/// A run's speed at each sample (the `speed` column) and, for the limits rule, its limit curve
+/// there (`v_limit`); empty where the run has none.
+struct SpeedTrace {
+  std::vector<double> speed, limit;
+};
+
+/// One run: the curve, the data points, the samples coloured by speed, and a panel of the speed
+/// along the path: relative (the local spacing over the mean) or, for the limits rule, the
+/// speed under the limit curve, in units per second.
+std::string run_plot_svg(const CubicSpline<2>& spline, const std::vector<Sample<2>>& samples, const std::string& title,
+                         const SpeedTrace& trace = {});
 
 /// A marker that moves through `samples`, one per frame at `fps`, in every panel of `panels`
 /// (each with its own samples), as SMIL <animate> elements with calcMode="discrete".

@@ -37,16 +37,22 @@ class PlotSink final : public job::SampleSink {
     if (const double* w = c[job::Column::qw])
       for (std::size_t i = 0; i < c.size; ++i)
         quaternions_.push_back({w[i], c[job::Column::qx][i], c[job::Column::qy][i], c[job::Column::qz][i]});
+    if (const double *v = c[job::Column::speed], *lim = c[job::Column::v_limit]; v && lim) {
+      trace_.speed.insert(trace_.speed.end(), v, v + c.size);
+      trace_.limit.insert(trace_.limit.end(), lim, lim + c.size);
+    }
   }
   const std::vector<Sample<2>>& samples() const { return kept_.samples(); }
   const std::vector<Sample<3>>& samples3() const { return kept3_.samples(); }
   const std::vector<Quaternion>& quaternions() const { return quaternions_; }
+  const SpeedTrace& trace() const { return trace_; }
 
  private:
   job::SampleSink& next_;
   job::SampleCollector<2> kept_;
   job::SampleCollector<3> kept3_;
   std::vector<Quaternion> quaternions_;
+  SpeedTrace trace_;
 };
 
 /// v turned by the unit quaternion q.
@@ -158,7 +164,7 @@ void write_plots(const OutputArgs& a, const job::SampleSpec& spec, const job::Pa
                                 ", method " + job::method_name(spec.method.method);
       if (!a.svg.empty()) {
         io::OutputFile out(a.svg);
-        out.write(run_plot_svg(f.spline, samples, title));
+        out.write(run_plot_svg(f.spline, samples, title, plot.trace()));
         out.commit();
       }
       if (!a.animate.empty()) {
