@@ -1,8 +1,9 @@
 // A check of a batch's targets in one pass. Internal to the library.
 #pragma once
 
-#include <bit>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 
 namespace splinepace::detail {
@@ -15,13 +16,17 @@ namespace splinepace::detail {
 /// NaN's pattern lies above any finite total's. -0 is flagged too: on false, the caller's exact
 /// checks say what is wrong (or that nothing is).
 inline bool sorted_within(std::span<const double> targets, double total) {
-  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  const auto bits = [](double x) {  // (std::bit_cast: not in Emscripten 3.1's libc++)
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
   const std::uint64_t end = bits(total);
-  std::uint64_t flags = 0, previous = 0;
-  for (const double t : targets) {
-    const std::uint64_t b = bits(t);
-    flags |= b | (end - b) | (b - previous);
-    previous = b;
+  if (targets.empty()) return true;
+  std::uint64_t flags = bits(targets[0]) | (end - bits(targets[0]));
+  for (std::size_t k = 1; k < targets.size(); ++k) {  // (each its own two loads: no recurrence to keep it scalar)
+    const std::uint64_t b = bits(targets[k]);
+    flags |= b | (end - b) | (b - bits(targets[k - 1]));
   }
   return (flags >> 63) == 0;
 }

@@ -84,6 +84,11 @@
       if (value('floor') !== '') args.push('--floor', value('floor'));
     }
     if (rule === 'increments') args.push('--increments-expr', value('increments-expr'));
+    if (rule === 'limits') {
+      args.push('--v-max', value('v-max'), '--a-max', value('a-max'));
+      if (value('a-normal') !== '') args.push('--a-normal', value('a-normal'));
+      if (value('axis-v-max').trim() !== '') args.push('--axis-v-max', value('axis-v-max').trim());
+    }
     return args;
   }
 
@@ -91,6 +96,7 @@
    *  spacing (the uniform rule's) replaces the count: the command finds M and the duration. */
   function timeArgs() {
     const count = value('count'), fps = Number(value('fps'));
+    if (value('rule') === 'limits') return ['--fps', String(fps)];  // the limits give the duration, so M
     if (value('rule') === 'uniform' && value('spacing') !== '') {
       const args = ['--spacing', value('spacing')];
       if (Number.isFinite(fps) && fps > 0) args.push('--fps', String(fps));
@@ -316,11 +322,13 @@
     if (s.fast) parts.push(`estimated bound ${fmt(s.fast.estimated_error_bound_rel_step)} of a step`);
     if (s.paper) parts.push(`spacing error max ${fmt(s.paper.max_rel_spacing_error)}, RMS ${fmt(s.paper.rms_rel_spacing_error)} of a step`);
     if (s.time) parts.push(`${fmt(s.time.duration)} s at ${fmt(s.time.fps)} fps`);
+    if (s.limits) parts.push(`fastest within the limits: ${fmt(s.limits.traversal_time)} s (optimum ≥ ${fmt(s.limits.optimum_lower_bound)} s)`);
     out.textContent = parts.join(' · ');
   }
 
-  /** A small line plot: axes with their ranges, one polyline. */
-  function linePlot(svg, xs, ys, { xLabel, yLabel, colour, message }) {
+  /** A small line plot: axes with their ranges, one polyline (and a second one, `over`, drawn
+   *  thin on top in its own colour: the limit curve). */
+  function linePlot(svg, xs, ys, { xLabel, yLabel, colour, message, over }) {
     clear(svg);
     const w = 390, h = 170, l = 56, r = 10, t = 10, b = 34;
     el('rect', { x: 0, y: 0, width: w, height: h, fill: '#ffffff' }, svg);
@@ -331,6 +339,7 @@
     }
     if (!xs.length) return;
     let x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
+    if (over) { y0 = Math.min(y0, ...over.ys); y1 = Math.max(y1, ...over.ys); }
     if (x1 === x0) x1 = x0 + 1;
     if (y1 === y0) { y0 -= Math.abs(y0) * 0.1 + 1e-300; y1 += Math.abs(y1) * 0.1 + 1e-300; }
     const X = (x) => l + (x - x0) / (x1 - x0) * (w - l - r), Y = (y) => h - b - (y - y0) / (y1 - y0) * (h - t - b);
@@ -349,6 +358,13 @@
                             transform: `rotate(-90 12 ${(t + h - b) / 2})` }, svg);
     yl.textContent = yLabel;
     if (y0 < 0 && y1 > 0) el('line', { x1: l, y1: Y(0), x2: w - r, y2: Y(0), stroke: '#bbbbbb', 'stroke-dasharray': '3 3' }, svg);
+    if (over) {
+      el('polyline', { points: xs.map((x, i) => `${X(x).toFixed(1)},${Y(ys[i]).toFixed(1)}`).join(' '), fill: 'none',
+                       stroke: colour, 'stroke-width': 3, class: 'speed' }, svg);
+      el('polyline', { points: xs.map((x, i) => `${X(x).toFixed(1)},${Y(over.ys[i]).toFixed(1)}`).join(' '), fill: 'none',
+                       stroke: over.colour, 'stroke-width': 1, class: 'limit' }, svg);
+      return;
+    }
     el('polyline', { points: xs.map((x, i) => `${X(x).toFixed(1)},${Y(ys[i]).toFixed(1)}`).join(' '), fill: 'none',
                      stroke: colour, 'stroke-width': 1.5 }, svg);
   }
@@ -356,8 +372,9 @@
   function drawSpeedPlot() {
     const run = state.run ? state.run.samples : [];
     const ok = run.length && run.every((s) => Number.isFinite(s.speed));
+    const limit = ok && run.every((s) => Number.isFinite(s.v_limit)) ? { ys: run.map((s) => s.v_limit), colour: '#d62728' } : null;
     linePlot($('speed-plot'), ok ? run.map((s) => s.s) : [], ok ? run.map((s) => s.speed) : [],
-             { xLabel: 'arc length s', yLabel: 'speed', colour: '#4a6fa5', message: state.error ? 'no samples' : '' });
+             { xLabel: 'arc length s', yLabel: 'speed', colour: '#4a6fa5', message: state.error ? 'no samples' : '', over: limit });
   }
 
   function drawErrorPlot() {
@@ -591,7 +608,7 @@
       const d = e.dataset;
       const end = curve === 'bezier' ? 'natural' : value('end');
       return (!d.for || d.for.split(' ').includes(curve)) && (!d.end || d.end.split(' ').includes(end)) &&
-             (!d.rule || d.rule === value('rule')) && (!d.method || d.method === value('method'));
+             (!d.rule || d.rule.split(' ').includes(value('rule'))) && (!d.method || d.method === value('method'));
     };
     for (const e of document.querySelectorAll('option[data-for]')) e.disabled = !applies(e);
     // A choice the curve does not take falls back to one it does.

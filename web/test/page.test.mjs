@@ -1,6 +1,6 @@
 // Browser test of web/dist/index.html, opened from disk in Debian's Chromium (headless) and
 // driven by playwright-core: loads without a console error, drags a point and sees the samples
-// move, switches rule and method, plays frames, shows library errors in the page, adds and
+// move, switches rule and method, runs the limits rule, plays frames, shows library errors in the page, adds and
 // removes points, downloads CSV and SVG, takes an SVG path, and saves a screenshot.
 // Where SPLINEPACE_CLI names the native command, the page's samples are compared with it.
 // Usage: node --test page.test.mjs   (SPLINEPACE_SCREENSHOT=FILE to choose the screenshot)
@@ -127,6 +127,47 @@ test('switching rule and method recomputes', async () => {
   await choose('method', 'exact');
   assert.equal(await errorText(), '');
   assert.equal(await page.locator('#speed-plot polyline').count(), 1);
+});
+
+test('the limits rule: its fields, the time it finds, the speed under the limit curve', async () => {
+  try {
+    await choose('rule', 'limits');
+    assert.equal(await page.locator('#count').isHidden(), true, 'the limits give the count');
+    assert.equal(await page.locator('#v-max').isVisible(), true);
+    await fill('v-max', '3');
+    await fill('a-max', '2');
+    await fill('a-normal', '0.05');  // the figure-eight's loops (kappa ~ 0.01 to 0.04) bring v under 3
+    assert.equal(await errorText(), '');
+    const s = await page.evaluate(() => window.splinepacePage.state.run.summary);
+    assert.equal(s.rule.name, 'limits');
+    assert.ok(s.limits.traversal_time > 0 && s.limits.optimality_gap_rel <= 1e-6);
+    const fps = Number(await page.inputValue('#fps'));
+    const run = await samples();
+    assert.equal(run.length, s.count);
+    assert.ok(Math.abs(run[run.length - 1].time - s.limits.traversal_time) <= 1e-12 * s.limits.traversal_time);
+    const frames = s.limits.traversal_time * fps;
+    assert.equal(run.length, Math.floor(frames) + (Number.isInteger(frames) ? 1 : 2));
+    for (const x of run) {
+      assert.ok(x.speed <= x.v_limit * (1 + 1e-9) && x.v_limit <= 3 * (1 + 1e-15), `speed ${x.speed} over ${x.v_limit}`);
+      assert.ok(x.a_normal <= 0.05 * (1 + 1e-9) && Math.abs(x.accel) <= 2 * (1 + 1e-9));
+    }
+    assert.ok(run.some((x) => x.v_limit < 2), 'the normal limit shapes the curve');
+    // The speed plot: the speed and the limit curve, a vertex per sample each.
+    assert.equal(await page.locator('#speed-plot polyline.speed').count(), 1);
+    const limit = await page.locator('#speed-plot polyline.limit').getAttribute('points');
+    assert.equal(limit.trim().split(/\s+/).length, run.length);
+    assert.match(await page.textContent('#summary'), /fastest within the limits: [0-9.]+ s/);
+    // A bad limit is the library's one-line error, shown in the page.
+    await fill('a-max', '-1');
+    assert.match(await errorText(), /--a-max/);
+  } finally {  // the tests after this one start from the uniform rule
+    await fill('a-max', '0.5');
+    await fill('a-normal', '');
+    await choose('rule', 'uniform');
+  }
+  assert.equal(await page.locator('#count').isVisible(), true);
+  assert.equal(await page.locator('#speed-plot polyline').count(), 1);
+  assert.ok(await drawingIsFinite());
 });
 
 test('play moves the object one sample per frame', async () => {
