@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
+#include <random>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -180,4 +182,54 @@ TEST_F(Cli, LimitsPlotDrawsTheSpeedUnderTheLimitCurve) {
   const std::string plain = slurp(path("plain.svg"));
   EXPECT_EQ(plain.find(">limit curve<"), std::string::npos);
   EXPECT_NE(plain.find(">speed / mean"), std::string::npos);
+}
+
+// Random curves in 2D and 3D through the command, with speed, tangential, normal and per-axis
+// speed limits (the per-axis accelerations converge at first order and take seconds: the
+// library's test covers them): between samples each chord speed and each axis's chord speed is
+// within its limit (an average of the velocity over its window), the change of the speed column
+// over a step within a-max, and every sample's own speed, a_normal and |accel| within their
+// limits; to rounding, 1e-9 of the limit. The last interval ends at T, the sum of the profile's
+// pieces: its clock may differ from the samples' by up to one rounding per piece (pieces x
+// 2.2e-16 x T, at most 2^21 pieces), which the shorter last step turns into a speed change.
+TEST_F(Cli, LimitsHoldBetweenSamplesOnRandomCurvesIn2DAnd3D) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> step(-3.0, 3.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    const int dim = trial % 2 ? 3 : 2;
+    std::string csv = dim == 3 ? "x,y,z\n" : "x,y\n";
+    double p[3] = {0, 0, 0};
+    for (int i = 0; i < 10; ++i) {
+      for (int c = 0; c < dim; ++c) p[c] += step(rng);
+      csv += std::to_string(p[0]) + "," + std::to_string(p[1]) + (dim == 3 ? "," + std::to_string(p[2]) : "") + "\n";
+    }
+    const std::string in = write("walk" + std::to_string(trial) + ".csv", csv);
+    const double vmax = 1.5, amax = 0.8, an = 0.6, axv[3] = {1.2, 1.0, 1.1};
+    const Result r = run({"sample", "--in", in, "--rule", "limits", "--v-max", "1.5", "--a-max", "0.8", "--a-normal", "0.6",
+                          "--axis-v-max", dim == 3 ? "1.2,1.0,1.1" : "1.2,1.0", "--fps", "40"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = csv_rows(r.out);
+    const auto t = column(rows, "time"), v = column(rows, "speed"), acc = column(rows, "accel"),
+               a_n = column(rows, "a_normal");
+    std::vector<std::vector<double>> x{column(rows, "x"), column(rows, "y")};
+    if (dim == 3) x.push_back(column(rows, "z"));
+    const double tol = 1 + 1e-9, clock = std::ldexp(2.2e-16, 21) * t.back();
+    const std::size_t n = t.size();
+    ASSERT_GT(n, 100u) << trial;
+    for (std::size_t k = 0; k < n; ++k) {
+      EXPECT_LE(v[k], vmax * tol);
+      EXPECT_LE(std::fabs(acc[k]), amax * tol);
+      EXPECT_LE(a_n[k], an * tol);
+      if (k == 0) continue;
+      const double h = t[k] - t[k - 1], slack = k + 1 == n ? clock / h : 0.0;
+      double chord = 0;
+      for (int c = 0; c < dim; ++c) {
+        const double d = x[c][k] - x[c][k - 1];
+        chord += d * d;
+        EXPECT_LE(std::fabs(d) / h, axv[c] * (tol + slack)) << trial << " axis " << c << " k " << k;
+      }
+      EXPECT_LE(std::sqrt(chord) / h, vmax * (tol + slack)) << trial << " k " << k;
+      EXPECT_LE(std::fabs(v[k] - v[k - 1]) / h, amax * (tol + slack)) << trial << " k " << k;
+    }
+  }
 }

@@ -185,3 +185,67 @@ TEST(TimeOptimal, BadLimitsAreRefused) {
 }
 
 }  // namespace
+
+// Every limit, the per-axis accelerations included, between samples on random curves in 2D and
+// 3D: at 1 kHz, chord speeds (total and per axis) within the speed limits, changes of the speed
+// within a-max, and per axis the second difference of the position over equal steps within
+// its acceleration limit (an average of the acceleration over two steps). Feasibility does not
+// depend on how close T is to the optimum, so the gap is 1e-3 here (the axis accelerations
+// converge at first order: 1e-6 takes seconds). Besides the 1e-9 of rounding, positions rounded
+// to 16 ulps of their size move a second difference by 4 x that / dt^2.
+template <int D>
+void check_every_limit_between_samples(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 2; ++trial) {
+    std::vector<std::vector<double>> pts{std::vector<double>(D, 0.0)};
+    for (int i = 1; i < 12; ++i) {
+      std::vector<double> p = pts.back();
+      p[0] += 2 + u(rng);
+      for (int c = 1; c < D; ++c) p[c] += 2 * u(rng);
+      pts.push_back(p);
+    }
+    const CubicSpline<D> sp = fit_cubic_spline<D>(test::to_vecs<D>(pts), {});
+    const ArcLengthTable<D> table(sp);
+    MachineLimits m;
+    m.v_max = 3.0;
+    m.a_max = 2.0;
+    m.a_normal = 1.5;
+    m.axis_v_max.assign(D, 2.0);
+    m.axis_v_max[1] = 1.5;
+    m.axis_a_max.assign(D, 1.2);
+    m.axis_a_max[0] = 0.9;
+    m.gap_tolerance = 1e-3;
+    const TimeOptimalProfile<D> p(table, m);
+    const double dt = 1e-3;
+    double scale = 0.0;
+    std::vector<Vec<D>> at;
+    for (double t = 0; t < p.duration(); t += dt) {
+      const SegmentParam q = table.param_at(std::min(p.at(t).s, table.path_length()));
+      at.push_back(sp.position(q.segment, q.t));
+      for (int c = 0; c < D; ++c) scale = std::max(scale, std::fabs(at.back()[c]));
+    }
+    ASSERT_GT(at.size(), 1000u);
+    const double rounding = 4 * 16 * 2.2e-16 * scale / (dt * dt);
+    std::size_t binding = 0;  // steps where some axis acceleration is within 1% of its limit
+    for (std::size_t k = 1; k < at.size(); ++k) {
+      const Vec<D> d = at[k] - at[k - 1];
+      EXPECT_LE(norm(d) / dt, m.v_max * (1 + 1e-9));
+      for (int c = 0; c < D; ++c) EXPECT_LE(std::fabs(d[c]) / dt, m.axis_v_max[c] * (1 + 1e-9)) << c;
+      if (k + 1 == at.size()) continue;
+      bool near = false;
+      for (int c = 0; c < D; ++c) {
+        const double second = std::fabs(at[k + 1][c] - 2 * at[k][c] + at[k - 1][c]) / (dt * dt);
+        EXPECT_LE(second, m.axis_a_max[c] * (1 + 1e-9) + rounding) << "axis " << c << " step " << k;
+        near = near || second > 0.99 * m.axis_a_max[c];
+      }
+      binding += near;
+    }
+    EXPECT_GT(binding, 10u) << "an axis acceleration limit binds somewhere";
+    for (double t = dt; t + dt < p.duration(); t += dt)
+      EXPECT_LE(std::fabs(p.at(t + dt).speed - p.at(t).speed) / dt, *m.a_max * (1 + 1e-9));
+  }
+}
+
+TEST(TimeOptimal, EveryLimitHoldsBetweenSamplesOnRandomCurves2D) { check_every_limit_between_samples<2>(5); }
+TEST(TimeOptimal, EveryLimitHoldsBetweenSamplesOnRandomCurves3D) { check_every_limit_between_samples<3>(6); }
