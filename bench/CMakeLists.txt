@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 # Baselines a user would otherwise write, from Debian's packages (libboost-dev, libgsl-dev).
 find_package(Boost 1.71 REQUIRED)
 find_package(GSL REQUIRED)
-add_executable(splinepace_bench fit_bench.cpp place_bench.cpp paper_bench.cpp baselines_bench.cpp)
+add_executable(splinepace_bench fit_bench.cpp place_bench.cpp paper_bench.cpp baselines_bench.cpp limits_bench.cpp)
 target_link_libraries(splinepace_bench PRIVATE splinepace benchmark::benchmark_main Boost::headers GSL::gsl
                                                splinepace_warnings)
 # The same random walk as a CSV file, for timing the command from outside (scripts/end-to-end).
