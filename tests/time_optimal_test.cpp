@@ -19,6 +19,15 @@ CubicSpline<2> line(double length) {
   return fit_cubic_spline<2>(test::to_vecs<2>({{0, 0}, {0.5 * length, 0}, {length, 0}}), {});
 }
 
+/// The periodic spline through 48 points of a circle of radius r about the origin.
+CubicSpline<2> circle(double r) {
+  std::vector<std::vector<double>> pts;
+  for (int i = 0; i < 48; ++i) pts.push_back({r * std::cos(2 * M_PI * i / 48), r * std::sin(2 * M_PI * i / 48)});
+  FitOptions<2> o;
+  o.end = EndCondition::periodic;
+  return fit_cubic_spline<2>(test::to_vecs<2>(pts), o);
+}
+
 TEST(TimeOptimal, StraightLineFromRestToRestIsTheClosedForm) {
   const CubicSpline<2> sp = line(10.0);
   const ArcLengthTable<2> table(sp);
@@ -52,12 +61,8 @@ TEST(TimeOptimal, StartAndEndSpeeds) {
 
 TEST(TimeOptimal, ConstantCurvatureCruisesAtTheNormalLimit) {
   // A periodic spline through 48 points of a circle: curvature within 1e-4 of 1/R.
-  std::vector<std::vector<double>> pts;
   const double R = 10.0;
-  for (int i = 0; i < 48; ++i) pts.push_back({R * std::cos(2 * M_PI * i / 48), R * std::sin(2 * M_PI * i / 48)});
-  FitOptions<2> o;
-  o.end = EndCondition::periodic;
-  const CubicSpline<2> sp = fit_cubic_spline<2>(test::to_vecs<2>(pts), o);
+  const CubicSpline<2> sp = circle(R);
   const ArcLengthTable<2> table(sp);
   MachineLimits m;
   m.v_max = 100.0;
@@ -100,27 +105,23 @@ TEST(TimeOptimal, SpeedLimitIsTheLimitCurve) {
   m.v_max = 3.0;
   m.a_max = 1.0;
   EXPECT_EQ(speed_limit(straight, {0, 2.5}, m), 3.0);
-  std::vector<std::vector<double>> pts;
   const double R = 10.0;
-  for (int i = 0; i < 48; ++i) pts.push_back({R * std::cos(2 * M_PI * i / 48), R * std::sin(2 * M_PI * i / 48)});
-  FitOptions<2> o;
-  o.end = EndCondition::periodic;
-  const CubicSpline<2> circle = fit_cubic_spline<2>(test::to_vecs<2>(pts), o);
+  const CubicSpline<2> round = circle(R);
   m.v_max = 100.0;
   m.a_normal = 2.0;
   // At the knot at 90 degrees, (0, R): the curvature and c from the segment's derivatives
   // (the spline's own, a little above 1/R at a knot: within 2e-3 of it).
-  const Segment<2>& seg = circle.segments()[12];
+  const Segment<2>& seg = round.segments()[12];
   const Vec2 d1 = seg.first_derivative(0.0), d2 = seg.second_derivative(0.0);
   const double speed = std::hypot(d1[0], d1[1]);
   const double kappa = std::fabs(d1[0] * d2[1] - d1[1] * d2[0]) / (speed * speed * speed);
   const double cy = (d2[1] - d1[1] * (d1[0] * d2[0] + d1[1] * d2[1]) / (speed * speed)) / (speed * speed);
   ASSERT_NEAR(kappa, 1.0 / R, 2e-3 / R);
   const SegmentParam top{12, 0.0};
-  EXPECT_NEAR(speed_limit(circle, top, m), std::sqrt(2.0 / kappa), 1e-12 * std::sqrt(2.0 * R));
+  EXPECT_NEAR(speed_limit(round, top, m), std::sqrt(2.0 / kappa), 1e-12 * std::sqrt(2.0 * R));
   m.a_normal = 1e9;
   m.axis_a_max = {1e9, 0.5};
-  EXPECT_NEAR(speed_limit(circle, top, m), std::sqrt(0.5 / std::fabs(cy)), 1e-12 * std::sqrt(0.5 * R));
+  EXPECT_NEAR(speed_limit(round, top, m), std::sqrt(0.5 / std::fabs(cy)), 1e-12 * std::sqrt(0.5 * R));
   const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
   const CubicSpline<2> diagonal = fit_cubic_spline<2>(test::to_vecs<2>({{0, 0}, {5 * c, 5 * s}, {10 * c, 10 * s}}), {});
   MachineLimits d;
