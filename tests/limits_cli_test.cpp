@@ -170,12 +170,14 @@ TEST_F(Cli, LimitsPlotDrawsTheSpeedUnderTheLimitCurve) {
   const std::string points = svg.substr(open + 8, close - open - 8);
   EXPECT_EQ(static_cast<std::size_t>(std::count(points.begin(), points.end(), ',')), count);
   const std::string xmllint = SPLINEPACE_XMLLINT, rsvg = SPLINEPACE_RSVG;
-  if (!xmllint.empty())
+  if (!xmllint.empty()) {
     EXPECT_EQ(std::system((shell_quote(xmllint) + " --noout " + shell_quote(path("limits.svg"))).c_str()), 0);
-  if (!rsvg.empty())
+  }
+  if (!rsvg.empty()) {
     EXPECT_EQ(std::system((shell_quote(rsvg) + " " + shell_quote(path("limits.svg")) + " -o " +
                            shell_quote(path("limits.png"))).c_str()),
               0);
+  }
   ASSERT_EQ(run({"sample", "--in", figure8(), "--count", "50", "--fps", "10", "--svg", path("plain.svg"), "--summary-only"})
                 .status,
             0);
