@@ -23,7 +23,11 @@ inline unsigned range_count(std::size_t n, unsigned threads, std::size_t least) 
 /// range's exception, if any.
 template <class Work>
 void run_ranges(std::size_t n, unsigned ranges, Work work) {
-  std::vector<std::exception_ptr> errors(std::max(ranges, 1u));
+  if (ranges <= 1) {
+    work(0u, std::size_t{0}, n);
+    return;
+  }
+  std::vector<std::exception_ptr> errors(ranges);
   const auto run = [&](unsigned w) {
     try {
       work(w, n * w / ranges, n * (w + 1) / ranges);
@@ -31,10 +35,6 @@ void run_ranges(std::size_t n, unsigned ranges, Work work) {
       errors[w] = std::current_exception();
     }
   };
-  if (ranges <= 1) {
-    work(0u, std::size_t{0}, n);
-    return;
-  }
   std::vector<std::thread> pool;
   for (unsigned w = 1; w < ranges; ++w) {
     try {

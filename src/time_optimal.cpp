@@ -256,6 +256,9 @@ struct Allowed {
   }
 };
 
+/// The normal-acceleration limit in force: a_normal, else a_max, else none (infinite).
+double normal_limit(const MachineLimits& m) { return m.a_normal ? *m.a_normal : (m.a_max ? *m.a_max : kInf); }
+
 /// The limit curve's velocity-type terms at one point of a segment (exact geometry): v-max^2,
 /// a-normal / kappa, axis-v_i^2 / T_i^2, axis-a_i / |c_i| (infinite where a term does not bind).
 template <int D>
@@ -327,7 +330,7 @@ std::array<std::optional<Iv>, kMaxLines> second_derivatives(const Segment<D>& se
 template <int D>
 std::pair<Allowed, Allowed> allowances(const Segment<D>& seg, double t0, double t1, double s0, double s1,
                                        const MachineLimits& m) {
-  const double an = m.a_normal ? *m.a_normal : (m.a_max ? *m.a_max : kInf);
+  const double an = normal_limit(m);
   const Geometry<D> g = bound_geometry(seg, t0, t1);
   const auto at0 = terms_at(seg, t0, m, an), at1 = terms_at(seg, t1, m, an);
   const auto bend = second_derivatives(seg, t0, t1, m, an);
@@ -541,7 +544,7 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
 
   // The limit curve at a point, from the exact geometry there: the start and end speeds must be
   // under it.
-  const double an = limits.a_normal ? *limits.a_normal : (limits.a_max ? *limits.a_max : kInf);
+  const double an = normal_limit(limits);
   const auto under_limit_curve = [&](double v, std::size_t seg, double t, double where, const char* option) {
     const auto terms = terms_at(spline.segments()[seg], t, limits, an);
     const auto lowest = std::min_element(terms.begin(), terms.end()) - terms.begin();
@@ -746,8 +749,7 @@ double speed_limit(const CubicSpline<D>& spline, SegmentParam at, const MachineL
   if (!(at.segment < spline.segments().size() && at.t >= 0.0 && at.t <= spline.segments()[at.segment].h))
     throw Error(ErrorCode::invalid_argument, "speed_limit: segment " + std::to_string(at.segment) + ", t = " +
                                                  std::to_string(at.t) + " is not on the spline");
-  const double an = limits.a_normal ? *limits.a_normal : (limits.a_max ? *limits.a_max : kInf);
-  const std::array<double, kMaxLines> terms = terms_at(spline.segments()[at.segment], at.t, limits, an);
+  const std::array<double, kMaxLines> terms = terms_at(spline.segments()[at.segment], at.t, limits, normal_limit(limits));
   return std::sqrt(*std::min_element(terms.begin(), terms.end()));
 }
 

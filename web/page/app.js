@@ -358,15 +358,14 @@
                             transform: `rotate(-90 12 ${(t + h - b) / 2})` }, svg);
     yl.textContent = yLabel;
     if (y0 < 0 && y1 > 0) el('line', { x1: l, y1: Y(0), x2: w - r, y2: Y(0), stroke: '#bbbbbb', 'stroke-dasharray': '3 3' }, svg);
-    if (over) {
-      el('polyline', { points: xs.map((x, i) => `${X(x).toFixed(1)},${Y(ys[i]).toFixed(1)}`).join(' '), fill: 'none',
-                       stroke: colour, 'stroke-width': 3, class: 'speed' }, svg);
-      el('polyline', { points: xs.map((x, i) => `${X(x).toFixed(1)},${Y(over.ys[i]).toFixed(1)}`).join(' '), fill: 'none',
-                       stroke: over.colour, 'stroke-width': 1, class: 'limit' }, svg);
+    const line = (vs, attributes) =>
+      el('polyline', { points: xs.map((x, i) => `${X(x).toFixed(1)},${Y(vs[i]).toFixed(1)}`).join(' '), fill: 'none', ...attributes }, svg);
+    if (!over) {
+      line(ys, { stroke: colour, 'stroke-width': 1.5 });
       return;
     }
-    el('polyline', { points: xs.map((x, i) => `${X(x).toFixed(1)},${Y(ys[i]).toFixed(1)}`).join(' '), fill: 'none',
-                     stroke: colour, 'stroke-width': 1.5 }, svg);
+    line(ys, { stroke: colour, 'stroke-width': 3, class: 'speed' });
+    line(over.ys, { stroke: over.colour, 'stroke-width': 1, class: 'limit' });
   }
 
   function drawSpeedPlot() {
