@@ -304,6 +304,15 @@ double largest_deviation(std::span<const Sample<D>> s) {
 template <int D>
 double WalkSampler<D>::fill(Scratch<D>& sc, std::size_t first, std::size_t n, ChunkColumns* columns,
                             std::size_t offset, std::size_t path) const {
+  double worst = 0.0;
+  for (std::size_t done = 0; done < n; done += scratch_samples)
+    worst = std::max(worst, fill_run(sc, first + done, std::min(scratch_samples, n - done), columns, offset + done, path));
+  return worst;
+}
+
+template <int D>
+double WalkSampler<D>::fill_run(Scratch<D>& sc, std::size_t first, std::size_t n, ChunkColumns* columns,
+                                std::size_t offset, std::size_t path) const {
   sc.reserve(n);
   const std::size_t m = count();
   double* targets = sc.targets.data();

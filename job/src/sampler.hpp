@@ -55,6 +55,11 @@ class ChunkColumns {
 
 /// A worker's arrays for one block, reused from block to block and path to path (fresh pages
 /// cost more than the work).
+/// The samples a worker's scratch holds: a block is placed in runs of this many, so that the
+/// scratch stays in the cache and small (a fresh 4 KiB page costs about 9 us to touch on a
+/// virtual machine: a block's worth of scratch, 90 pages, was a millisecond per worker per run).
+inline constexpr std::size_t scratch_samples = 1024;
+
 template <int D>
 struct Scratch {
   LargeVector<Placement> at;
@@ -95,6 +100,9 @@ class WalkSampler {
 
  private:
   double fraction(std::size_t k) const;
+  /// fill() for at most scratch_samples samples.
+  double fill_run(Scratch<D>& scratch, std::size_t first, std::size_t n, ChunkColumns* columns, std::size_t offset,
+                  std::size_t path) const;
   void add_extras(std::size_t k, const Placement& p, Sample<D>& s, Extras<D>& x) const;
   /// The frame's columns of a sample at arc length `within` of one lap.
   void add_frame(Scratch<D>& sc, const Sample<D>& s, double within, Extras<D>& x) const;
