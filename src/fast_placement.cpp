@@ -215,9 +215,10 @@ FastInverse<D>::FastInverse(const ArcLengthTable<D>& table, double tolerance) : 
   if (!(tolerance > 0.0 && std::isfinite(tolerance)))
     throw Error(ErrorCode::invalid_argument, "fast method tolerance " + std::to_string(tolerance) + " must be > 0");
   const std::size_t panels = table.first_panel(table.spline().path_segment_count());
-  // About one piece per panel at the usual tolerances: room for that and a tenth more, so
-  // the arrays are not copied as they grow.
-  const std::size_t room = panels + panels / 10 + 16;
+  // About one piece per panel at the usual tolerances, a tenth more at 1e-7 of the step: room
+  // for twice that, so that the arrays are not copied as they grow (reserved memory that is
+  // never written costs nothing; a copy costs the new arrays' fresh pages, ~40 % of the build).
+  const std::size_t room = 2 * panels + 16;
   piece_budget_ = 64 * panels + 4096;
   start_.reserve(room);
   mid_.reserve(room);
