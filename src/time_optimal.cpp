@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "splinepace/error.hpp"
@@ -514,6 +516,182 @@ Solution solve(const std::vector<double>& s, const std::vector<Interval>& interv
   return out;
 }
 
+/// The plan of a jerk-limited motion at time u: the integral of s from time 0, s, v, a (held at
+/// the start speed before 0, at the end speed after the plan's end).
+struct PlanState {
+  long double area;
+  double s, v, a;
+};
+PlanState plan_at(const detail::JerkMotion& j, double u) {
+  if (u <= 0.0) return {0.5L * j.v_start * u * u, j.v_start * u, j.v_start, 0.0};
+  const auto it = std::upper_bound(j.plan.begin(), j.plan.end(), u, [](double v, const detail::TimedPiece& p) { return v < p.t0; });
+  const detail::TimedPiece& p = *(it - 1);
+  const double d = u - p.t0;
+  const long double ld = d;
+  return {p.area + p.s0 * ld + 0.5L * p.v0 * ld * ld + p.a * ld * ld * ld / 6.0L, p.s0 + d * (p.v0 + 0.5 * p.a * d),
+          p.v0 + p.a * d, p.a};
+}
+
+/// The largest |a(u) - a(u - tau)| of the plan (a piecewise constant, 0 outside): at the middle
+/// of each stretch between the times where either term changes.
+double largest_change(const detail::JerkMotion& j, double tau) {
+  std::vector<double> times;
+  times.reserve(2 * j.plan.size() + 2);
+  for (const detail::TimedPiece& p : j.plan) times.push_back(p.t0), times.push_back(p.t0 + tau);
+  std::sort(times.begin(), times.end());
+  double most = 0.0;
+  for (std::size_t k = 0; k + 1 < times.size(); ++k)
+    if (times[k + 1] > times[k]) {
+      const double mid = 0.5 * (times[k] + times[k + 1]);
+      most = std::max(most, std::fabs(plan_at(j, mid).a - plan_at(j, mid - tau).a));
+    }
+  return most;
+}
+
+/// For each j, the least value[k] over k in [lo[j], hi[j]] (both non-decreasing in j, with
+/// lo[j] <= j <= hi[j]): a sliding window's minima.
+std::vector<double> window_minima(const std::vector<double>& value, const std::vector<std::size_t>& lo,
+                                  const std::vector<std::size_t>& hi) {
+  std::vector<double> out(value.size());
+  std::deque<std::size_t> q;
+  std::size_t next = 0;
+  for (std::size_t j = 0; j < value.size(); ++j) {
+    for (; next <= hi[j]; ++next) {
+      while (!q.empty() && value[q.back()] >= value[next]) q.pop_back();
+      q.push_back(next);
+    }
+    while (q.front() < lo[j]) q.pop_front();
+    out[j] = value[q.front()];
+  }
+  return out;
+}
+
+/// The jerk-limited motion (time_optimal.hpp): the plan under the bounds tightened over the
+/// longest window, on the J-free profile's final intervals `s` (laps laid out), and its window.
+detail::JerkMotion jerk_limited(const std::vector<double>& s, const std::vector<Interval>& intervals,
+                                const std::vector<double>& knot_cons, const MachineLimits& m, double travelled_) {
+  const double J = *m.j_max;
+  // The largest |a_t| the limits allow: a-max, and |a_t| <= |a| <= |(A_1, .., A_D)| from the
+  // axes (the acceleration is a_t T + v^2 c, c normal to T). The window is at most twice that
+  // over J, and the states it mixes at most V times that apart.
+  double reach = m.a_max ? *m.a_max : kInf;
+  if (!m.axis_a_max.empty()) {
+    double q = 0.0;
+    for (const double A : m.axis_a_max) q += A * A;
+    reach = std::min(reach, std::sqrt(q));
+  }
+  const double tau_most = 2.0 * reach / J, span = m.v_max * tau_most;
+  const std::size_t n = intervals.size(), count = s.size() - 1;
+  // Per interval: the lowest x its caps allow, and the accelerations allowed for every x up to
+  // that (with axis-a limits a little under it, so that the range does not close at the cap).
+  const double keep = m.axis_a_max.empty() ? 1.0 : 0.95;
+  std::vector<double> bottom(count), rise(count), fall(count);
+  for (std::size_t j = 0; j < count; ++j) {
+    const Allowed& al = intervals[j % n].conservative;
+    bottom[j] = std::max(0.0, al.bottom(s[j + 1] - s[j]));
+    const Allowed::Slopes band = al.slopes(0.0, keep * bottom[j]);
+    rise[j] = band.rise;
+    fall[j] = band.fall;
+  }
+  // Each interval's window: the intervals within `span` of it.
+  std::vector<std::size_t> lo(count), hi(count);
+  for (std::size_t j = 0, a = 0, b = 0; j < count; ++j) {
+    while (s[a + 1] <= s[j] - span) ++a;
+    while (b + 1 < count && s[b + 1] < s[j + 1] + span) ++b;
+    lo[j] = a;
+    hi[j] = std::max(b, j);
+  }
+  const auto low_cap = window_minima(bottom, lo, hi), low_rise = window_minima(rise, lo, hi),
+             low_fall = window_minima(fall, lo, hi);
+  std::vector<Interval> plan(count);
+  std::vector<double> knot(count + 1);
+  const double start2 = m.v_start * m.v_start, end2 = m.v_end * m.v_end;
+  for (std::size_t j = 0; j < count; ++j) {
+    const Interval& iv = intervals[j % n];
+    Allowed al;
+    al.count = 1;
+    double cap = keep * low_cap[j];
+    // A start (end) speed is held over V0 (V1) times half the longest window: the average
+    // starts (ends) in a cruise. The window's lowest cap covers the hold before the start.
+    const bool holds_start = m.v_start > 0 && s[j] < 0.5 * m.v_start * tau_most;
+    const bool holds_end = m.v_end > 0 && s[j + 1] > travelled_ - 0.5 * m.v_end * tau_most;
+    for (const auto& [holds, x, option, v] : {std::tuple{holds_start, start2, "--v-start", m.v_start},
+                                              std::tuple{holds_end, end2, "--v-end", m.v_end}})
+      if (holds) {
+        if (cap < x * (1 - 1e-12))
+          infeasible(std::string("with --j-max, ") + option + " " + std::to_string(v) +
+                     " must be allowed for " + std::to_string(0.5 * v * tau_most) + " of path from its end (the S-curve " +
+                     "starts and ends in a cruise): near arc length " + std::to_string(s[j]) + " the limits allow " +
+                     std::to_string(std::sqrt(cap)));
+        cap = std::min(cap, x);
+      }
+    al.lines[0] = {cap, 0.0, iv.conservative.holding(0.0).kind, iv.conservative.holding(0.0).axis};
+    al.a_max = 0.5 * std::min(low_rise[j], low_fall[j]);
+    plan[j] = Interval{iv.segment, iv.t0, iv.t1, s[j], s[j + 1], al, al};
+  }
+  for (std::size_t at = 0; at <= count; ++at) {
+    const double before = at > 0 ? plan[at - 1].conservative.lines[0].value : kInf;
+    const double after = at < count ? plan[at].conservative.lines[0].value : kInf;
+    knot[at] = at > 0 && at < count && knot_cons[at] == 0.0 ? 0.0 : std::min(before, after);  // corners stop
+  }
+  knot[0] = std::min(knot[0], start2);
+  knot[count] = std::min(knot[count], end2);
+  const Solution solved = solve(s, plan, true, knot, {}, true);
+  if (!solved.feasible) {
+    std::size_t j = 0;
+    while (j < count && std::isfinite(solved.interval_time[j])) ++j;
+    infeasible("with --j-max, no motion within the limits found near arc length " + std::to_string(s[std::min(j, count - 1)]));
+  }
+  // The ends must be cruises at V0, V1 for half of the longest window.
+  const auto cruises = [&](double from, double to, double v) {
+    for (const ProfilePiece& p : solved.pieces)
+      if (p.s0 < to && p.s1 > from && !(p.slope == 0.0 && std::fabs(std::sqrt(p.x0) - v) <= 1e-12 * v)) return false;
+    return true;
+  };
+  if (m.v_start > 0 && !cruises(0.0, 0.5 * m.v_start * tau_most, m.v_start))
+    infeasible("with --j-max, --v-start " + std::to_string(m.v_start) + " cannot be held for the first " +
+               std::to_string(0.5 * m.v_start * tau_most) + " of path (the S-curve starts in a cruise): the motion must brake there");
+  if (m.v_end > 0 && !cruises(travelled_ - 0.5 * m.v_end * tau_most, travelled_, m.v_end))
+    infeasible("with --j-max, --v-end " + std::to_string(m.v_end) + " cannot be held for the last " +
+               std::to_string(0.5 * m.v_end * tau_most) + " of path (the S-curve ends in a cruise)");
+  // The plan in time: constant acceleration per piece, a stop of the longest window at each
+  // corner (so that the average comes to rest there).
+  detail::JerkMotion j;
+  double t = 0.0;
+  long double area = 0.0L;
+  const auto add = [&](double s0, double v0, double a, double dt) {
+    j.plan.push_back({t, s0, v0, a, area});
+    area += static_cast<long double>(s0) * dt + 0.5L * v0 * dt * dt + a * static_cast<long double>(dt) * dt * dt / 6.0L;
+    t += dt;
+  };
+  for (std::size_t k = 0; k < solved.pieces.size(); ++k) {
+    const ProfilePiece& p = solved.pieces[k];
+    const double v0 = std::sqrt(p.x0), v1 = std::sqrt(p.x1), ds = p.s1 - p.s0;
+    if (ds > 0) add(p.s0, v0, 0.5 * p.slope, 2.0 * ds / (v0 + v1));
+    if (p.x1 == 0.0 && k + 1 < solved.pieces.size()) add(p.s1, 0.0, 0.0, tau_most);
+  }
+  j.plan.push_back({t, travelled_, m.v_end, 0.0, area});  // the hold after the end
+  j.plan_duration = t;
+  j.plan_length = travelled_;
+  j.v_start = m.v_start;
+  j.v_end = m.v_end;
+  // The window: the least tau whose largest change of the plan's acceleration over tau is at
+  // most J tau. The plan's whole range of accelerations over J always serves (<= tau_most); a
+  // cruise between the changes lets a shorter one serve (tried from there, three times).
+  double a_hi = 0.0, a_lo = 0.0;
+  for (const detail::TimedPiece& p : j.plan) a_hi = std::max(a_hi, p.a), a_lo = std::min(a_lo, p.a);
+  double tau = (a_hi - a_lo) / J;
+  for (int round = 0; round < 3 && tau > 0; ++round) {
+    const double shorter = largest_change(j, tau) / J;
+    if (!(shorter > 0 && shorter < tau) || !(largest_change(j, shorter) <= J * shorter)) break;
+    tau = shorter;
+  }
+  j.tau = tau;
+  j.shift = m.v_start > 0 ? 0.5 * tau : 0.0;
+  j.duration = j.plan_duration + tau - j.shift - (m.v_end > 0 ? 0.5 * tau : 0.0);
+  return j;
+}
+
 }  // namespace
 
 template <int D>
@@ -527,6 +705,7 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
     bad("the limits rule needs an acceleration limit: --a-max, or --axis-a-max");
   if (limits.a_max) positive("a-max", *limits.a_max);
   if (limits.a_normal) positive("a-normal", *limits.a_normal);
+  if (limits.j_max) positive("j-max", *limits.j_max);
   for (const auto* axis : {&limits.axis_v_max, &limits.axis_a_max}) {
     if (!axis->empty() && axis->size() != static_cast<std::size_t>(D))
       bad(std::string(axis == &limits.axis_v_max ? "--axis-v-max" : "--axis-a-max") + " needs one value per axis (" +
@@ -587,11 +766,13 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
   }
 
   Solution best;
+  std::vector<double> s, knot_cons, knot_relax;  // the last round's, for the jerk-limited plan
   for (;;) {
     // The intervals over every lap, their knots and caps.
     const std::size_t n = intervals.size();
-    std::vector<double> s(n * laps + 1);
-    std::vector<double> knot_cons(n * laps + 1), knot_relax(n * laps + 1);
+    s.assign(n * laps + 1, 0.0);
+    knot_cons.assign(n * laps + 1, 0.0);
+    knot_relax.assign(n * laps + 1, 0.0);
     for (std::size_t lap = 0; lap < laps; ++lap)
       for (std::size_t j = 0; j < n; ++j) s[lap * n + j] = intervals[j].s0 + length * static_cast<double>(lap);
     s[n * laps] = travelled_;
@@ -675,12 +856,25 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
   }
   pieces_ = std::move(best.pieces);
   duration_ = best.total;
+  if (limits.j_max) jerk_ = jerk_limited(s, intervals, knot_cons, limits, travelled_);
 }
 
 template <int D>
 typename TimeOptimalProfile<D>::State TimeOptimalProfile<D>::at(double t) const {
-  if (!(t >= 0.0 && t <= duration_)) bad("time " + std::to_string(t) + " is outside the motion [0, " + std::to_string(duration_) + "]");
-  if (t == duration_ || pieces_.empty()) return {travelled_, std::sqrt(limits_.v_end * limits_.v_end), 0.0};
+  const double T = duration();
+  if (!(t >= 0.0 && t <= T)) bad("time " + std::to_string(t) + " is outside the motion [0, " + std::to_string(T) + "]");
+  if (t == T || pieces_.empty()) return {travelled_, limits_.v_end, 0.0};
+  if (jerk_) {
+    // The moving average of the plan over [u - tau, u]: s, v and a each the mean of the one
+    // below (a window of 0: the plan itself, which then has no acceleration to change).
+    const detail::JerkMotion& j = *jerk_;
+    const double u = t + j.shift;
+    const PlanState now = plan_at(j, u);
+    if (!(j.tau > 0)) return {now.s, now.v, now.a};
+    const PlanState then = plan_at(j, u - j.tau);
+    const double s = static_cast<double>((now.area - then.area) / j.tau);
+    return {std::clamp(s, 0.0, travelled_), std::max(0.0, (now.s - then.s) / j.tau), (now.v - then.v) / j.tau};
+  }
   const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t, [](double v, const ProfilePiece& p) { return v < p.t0; });
   const ProfilePiece& p = *(it - 1);
   const double va = std::sqrt(p.x0), a = 0.5 * p.slope, dt = t - p.t0;
@@ -722,23 +916,45 @@ typename TimeOptimalProfile<D>::Peaks TimeOptimalProfile<D>::peaks() const {
   const auto bump = [](LimitPeak& peak, double value, double s) {
     if (value > peak.value) peak = {value, s};
   };
-  for (const ProfilePiece& p : pieces_) {
-    const double accel = 0.5 * p.slope;
-    bump(k.accel, std::fabs(accel), p.s0);
-    for (const double w : {0.0, 0.5, 1.0}) {
-      const double s = p.s0 + w * (p.s1 - p.s0), x = p.x0 + w * (p.x1 - p.x0);
-      bump(k.speed, std::sqrt(x), s);
-      double within = std::fmod(s, length);
-      if (s >= length && within == 0.0 && s == travelled_) within = length;
-      const SegmentParam at = table_->param_at(std::min(within, length));
-      const Vec<D> d1 = spline.derivative(at.segment, at.t, 1), d2 = spline.derivative(at.segment, at.t, 2);
-      const double speed = norm(d1);
-      if (!(speed > 0)) continue;
-      const Vec<D> tangent = d1 * (1.0 / speed);
-      const Vec<D> curvature = (d2 - tangent * dot(d2, tangent)) * (1.0 / (speed * speed));
-      bump(k.a_normal, x * norm(curvature), s);
-      for (std::size_t i = 0; i < k.axis_v.size(); ++i) bump(k.axis_v[i], std::sqrt(x) * std::fabs(tangent[i]), s);
-      for (std::size_t i = 0; i < k.axis_a.size(); ++i) bump(k.axis_a[i], std::fabs(accel * tangent[i] + x * curvature[i]), s);
+  // One state of the motion: s travelled, x = v^2, the tangential acceleration.
+  const auto record = [&](double s, double x, double accel) {
+    bump(k.speed, std::sqrt(x), s);
+    bump(k.accel, std::fabs(accel), s);
+    double within = std::fmod(s, length);
+    if (s >= length && within == 0.0 && s == travelled_) within = length;
+    const SegmentParam at = table_->param_at(std::min(within, length));
+    const Vec<D> d1 = spline.derivative(at.segment, at.t, 1), d2 = spline.derivative(at.segment, at.t, 2);
+    const double speed = norm(d1);
+    if (!(speed > 0)) return;
+    const Vec<D> tangent = d1 * (1.0 / speed);
+    const Vec<D> curvature = (d2 - tangent * dot(d2, tangent)) * (1.0 / (speed * speed));
+    bump(k.a_normal, x * norm(curvature), s);
+    for (std::size_t i = 0; i < k.axis_v.size(); ++i) bump(k.axis_v[i], std::sqrt(x) * std::fabs(tangent[i]), s);
+    for (std::size_t i = 0; i < k.axis_a.size(); ++i) bump(k.axis_a[i], std::fabs(accel * tangent[i] + x * curvature[i]), s);
+  };
+  if (!jerk_) {
+    for (const ProfilePiece& p : pieces_)
+      for (const double w : {0.0, 0.5, 1.0}) record(p.s0 + w * (p.s1 - p.s0), p.x0 + w * (p.x1 - p.x0), 0.5 * p.slope);
+    return k;
+  }
+  // The averaged motion: between the times where the plan changes at either end of the window
+  // the jerk is constant (exact at the middle), the acceleration linear, the speed quadratic.
+  const detail::JerkMotion& j = *jerk_;
+  std::vector<double> times{0.0, j.duration};
+  for (const detail::TimedPiece& p : j.plan)
+    for (const double t : {p.t0 - j.shift, p.t0 + j.tau - j.shift})
+      if (t > 0.0 && t < j.duration) times.push_back(t);
+  std::sort(times.begin(), times.end());
+  for (std::size_t q = 0; q + 1 < times.size(); ++q) {
+    if (!(times[q + 1] > times[q])) continue;
+    const double mid = 0.5 * (times[q] + times[q + 1]);
+    for (const double t : {times[q], mid, times[q + 1]}) {
+      const State st = at(t);
+      record(st.s, st.speed * st.speed, st.accel);
+    }
+    if (j.tau > 0) {
+      const double u = mid + j.shift;
+      bump(k.jerk, std::fabs(plan_at(j, u).a - plan_at(j, u - j.tau).a) / j.tau, at(mid).s);
     }
   }
   return k;

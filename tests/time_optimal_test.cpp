@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <random>
+#include <tuple>
 
 #include "splinepace/error.hpp"
 #include "test_support.hpp"
@@ -165,6 +168,55 @@ TEST(TimeOptimal, LimitsHoldBetweenSamplesOnRandomCurves) {
   }
 }
 
+// With a jerk limit, a straight line from rest to rest that cruises (V/A >= A/J, and the cruise
+// lasts at least A/J) is the classical S-curve: T = L/V + V/A + A/J, the jerk reaching J.
+TEST(TimeOptimal, StraightLineWithAJerkLimitIsTheSCurve) {
+  const CubicSpline<2> sp = line(10.0);
+  const ArcLengthTable<2> table(sp);
+  for (const auto& [v, a, j] : {std::tuple{2.0, 2.0, 4.0}, std::tuple{1.0, 0.5, 1.0}, std::tuple{3.0, 1.5, 10.0}}) {
+    MachineLimits m;
+    m.v_max = v;
+    m.a_max = a;
+    m.j_max = j;
+    const TimeOptimalProfile<2> p(table, m);
+    const double L = 10.0, want = L / v + v / a + a / j;
+    EXPECT_NEAR(p.duration(), want, 1e-9 * want) << v << " " << a << " " << j;
+    EXPECT_NEAR(p.free_duration(), L / v + v / a, 1e-9 * want);
+    EXPECT_NEAR(p.jerk_window(), a / j, 1e-12);
+    const auto peaks = p.peaks();
+    EXPECT_NEAR(peaks.jerk.value, j, 1e-9 * j);
+    EXPECT_NEAR(peaks.accel.value, a, 1e-9 * a);
+    EXPECT_NEAR(peaks.speed.value, v, 1e-9 * v);
+    EXPECT_EQ(p.at(0.0).accel, 0.0);
+    EXPECT_EQ(p.at(p.duration()).s, L);
+  }
+}
+
+// Start and end speeds with a jerk limit: the motion starts and ends at them with no
+// acceleration, the jerk within J throughout (second differences of the speed at 1 kHz), and it
+// takes no less than the J-free optimum.
+TEST(TimeOptimal, JerkLimitedStartAndEndSpeeds) {
+  const CubicSpline<2> sp = line(10.0);
+  const ArcLengthTable<2> table(sp);
+  MachineLimits m;
+  m.v_max = 3.0;
+  m.a_max = 1.0;
+  m.j_max = 2.0;
+  m.v_start = 1.0;
+  m.v_end = 0.5;
+  const TimeOptimalProfile<2> p(table, m);
+  EXPECT_NEAR(p.at(0.0).speed, 1.0, 1e-12);
+  EXPECT_NEAR(p.at(0.0).accel, 0.0, 1e-12);
+  EXPECT_NEAR(p.at(0.0).s, 0.0, 1e-12);
+  EXPECT_NEAR(p.at(p.duration() * (1 - 1e-15)).speed, 0.5, 1e-9);
+  EXPECT_GE(p.duration(), p.free_duration());
+  const double dt = 1e-3, speed_rounding = 2 * 2.2e-16 * (10.0 / p.jerk_window() + m.v_max);  // as below
+  for (double t = dt; t + dt < p.duration(); t += dt) {
+    const double second = std::fabs(p.at(t + dt).speed - 2 * p.at(t).speed + p.at(t - dt).speed) / (dt * dt);
+    EXPECT_LE(second, *m.j_max * (1 + 1e-9) + 4 * speed_rounding / (dt * dt)) << t;
+  }
+}
+
 TEST(TimeOptimal, BadLimitsAreRefused) {
   const CubicSpline<2> sp = line(10.0);
   const ArcLengthTable<2> table(sp);
@@ -183,6 +235,22 @@ TEST(TimeOptimal, BadLimitsAreRefused) {
   m.v_start = 0.0;
   m.axis_v_max = {1.0};  // one value for two axes
   EXPECT_THROW(TimeOptimalProfile<2>(table, m), Error);
+  m.axis_v_max.clear();
+  for (const double j : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    m.j_max = j;
+    EXPECT_THROW(TimeOptimalProfile<2>(table, m), Error) << j;
+  }
+  // A start speed the S-curve cannot hold: its cruise at V0 would need more path than there is
+  // before the motion must brake to the end's rest.
+  m.j_max = 0.1;
+  m.v_start = 1.0;
+  try {
+    (void)TimeOptimalProfile<2>(table, m);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::computation_failed);
+    EXPECT_NE(std::string(e.what()).find("--v-start"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
@@ -195,7 +263,7 @@ TEST(TimeOptimal, BadLimitsAreRefused) {
 // converge at first order: 1e-6 takes seconds). Besides the 1e-9 of rounding, positions rounded
 // to 16 ulps of their size move a second difference by 4 x that / dt^2.
 template <int D>
-void check_every_limit_between_samples(std::uint64_t seed) {
+void check_every_limit_between_samples(std::uint64_t seed, std::optional<double> jerk = std::nullopt) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 2; ++trial) {
@@ -217,7 +285,15 @@ void check_every_limit_between_samples(std::uint64_t seed) {
     m.axis_a_max.assign(D, 1.2);
     m.axis_a_max[0] = 0.9;
     m.gap_tolerance = 1e-3;
+    m.j_max = jerk;
     const TimeOptimalProfile<D> p(table, m);
+    if (jerk) {
+      MachineLimits free = m;
+      free.j_max.reset();
+      const double T_free = TimeOptimalProfile<D>(table, free).duration();
+      EXPECT_GE(p.duration(), T_free);
+      EXPECT_EQ(p.free_duration(), T_free);
+    }
     const double dt = 1e-3;
     double scale = 0.0;
     std::vector<Vec<D>> at;
@@ -242,11 +318,26 @@ void check_every_limit_between_samples(std::uint64_t seed) {
       }
       binding += near;
     }
-    EXPECT_GT(binding, 10u) << "an axis acceleration limit binds somewhere";
-    for (double t = dt; t + dt < p.duration(); t += dt)
+    // The jerk-limited motion keeps the axis accelerations a little under their limits (the
+    // range it keeps must stay open at the caps): there the jerk is what binds.
+    if (!jerk) EXPECT_GT(binding, 10u) << "an axis acceleration limit binds somewhere";
+    std::size_t jerk_binding = 0;
+    for (double t = dt; t + dt < p.duration(); t += dt) {
       EXPECT_LE(std::fabs(p.at(t + dt).speed - p.at(t).speed) / dt, *m.a_max * (1 + 1e-9));
+      if (!jerk) continue;
+      // The second difference of the speed: an average of the jerk over two steps. The speed
+      // is a difference of arc lengths over the window: each off by 2 ulps of the length over
+      // the window, so the second difference by 4 x that / dt^2.
+      const double second = std::fabs(p.at(t + dt).speed - 2 * p.at(t).speed + p.at(t - dt).speed) / (dt * dt);
+      const double speed_rounding = 2 * 2.2e-16 * (table.path_length() / p.jerk_window() + m.v_max);
+      EXPECT_LE(second, *jerk * (1 + 1e-9) + 4 * speed_rounding / (dt * dt)) << t;
+      jerk_binding += second > 0.99 * *jerk;
+    }
+    if (jerk) EXPECT_GT(jerk_binding, 10u) << "the jerk limit binds somewhere";
   }
 }
 
 TEST(TimeOptimal, EveryLimitHoldsBetweenSamplesOnRandomCurves2D) { check_every_limit_between_samples<2>(5); }
 TEST(TimeOptimal, EveryLimitHoldsBetweenSamplesOnRandomCurves3D) { check_every_limit_between_samples<3>(6); }
+TEST(TimeOptimal, EveryLimitAndTheJerkHoldBetweenSamplesOnRandomCurves2D) { check_every_limit_between_samples<2>(7, 1.5); }
+TEST(TimeOptimal, EveryLimitAndTheJerkHoldBetweenSamplesOnRandomCurves3D) { check_every_limit_between_samples<3>(8, 1.5); }

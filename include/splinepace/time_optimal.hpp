@@ -20,6 +20,20 @@
 // are closed forms. Intervals where the two times differ most are halved until the gap between
 // them is below the tolerance: T is then within that relative distance of the true optimum
 // (proven, up to rounding, which the bounds are padded against).
+//
+// With a jerk limit J (|d a_t / dt| <= J) the motion is the moving average, over a window of
+// tau seconds, of a plan made as above under tighter bounds (a finite-impulse-response S-curve:
+// the averaged acceleration changes by at most the plan's largest change over tau, divided by
+// tau, which tau is chosen to keep within J). Averaging over tau mixes the plan's states over at
+// most Delta = V tau of path on either side, so the plan keeps, on each interval, the lowest cap
+// and the narrowest acceleration range within Delta of it (the range valid for every x under
+// the caps): an average of speeds under a cap stays under it, an average of accelerations in a
+// range stays in it, so every limit holds at every instant of the averaged motion too. The plan
+// stops for 2 A / J at each corner (so the average comes to rest there), and a start or end speed
+// above 0 is held for V0 tau (V1 tau) of path. Not time-optimal (third-order optimality is open
+// research): duration() is the plan's time plus tau (less tau/2 for each end that is not at
+// rest); free_duration() is the J-free optimum beside it. On a straight line from rest to rest
+// that cruises this is the classical S-curve, T = L/V + V/A + A/J.
 #pragma once
 
 #include <cstddef>
@@ -39,6 +53,7 @@ struct MachineLimits {
   std::optional<double> a_normal;     ///< v^2 kappa <= a_normal (default: a_max; +inf: no limit)
   std::vector<double> axis_v_max;     ///< |v T_i| <= axis_v_max[i] (empty, or one per axis)
   std::vector<double> axis_a_max;     ///< |a_t T_i + v^2 c_i| <= axis_a_max[i] (empty, or one per axis)
+  std::optional<double> j_max;        ///< |d a_t / dt| <= j_max (the moving-average S-curve above)
   double v_start = 0.0, v_end = 0.0;  ///< speeds at the start and the end (>= 0)
   /// Stop refining when (T - lower bound) / T is below this.
   double gap_tolerance = 1e-6;
@@ -80,6 +95,20 @@ struct LimitPeak {
 template <int D>
 double speed_limit(const CubicSpline<D>& spline, SegmentParam at, const MachineLimits& limits);
 
+namespace detail {
+/// The jerk-limited motion: its plan as pieces of constant acceleration in time (stops
+/// included), held before and after (at the start and end speeds), and averaged over tau.
+struct TimedPiece {
+  double t0, s0, v0, a;
+  long double area;  ///< the integral of s over the plan's time before t0
+};
+struct JerkMotion {
+  std::vector<TimedPiece> plan;
+  double plan_duration = 0.0, plan_length = 0.0, v_start = 0.0, v_end = 0.0;
+  double tau = 0.0, shift = 0.0, duration = 0.0;
+};
+}  // namespace detail
+
 template <int D>
 class TimeOptimalProfile {
  public:
@@ -90,9 +119,14 @@ class TimeOptimalProfile {
   ///         where the limits allow no motion (naming the arc length and the limit).
   TimeOptimalProfile(const ArcLengthTable<D>& table, const MachineLimits& limits, std::size_t laps = 1);
 
-  /// Traversal time of the profile (an upper bound of the optimum) and the proven lower bound.
-  double duration() const { return duration_; }
+  /// Traversal time of the motion: without a jerk limit the profile's (an upper bound of the
+  /// optimum, within the gap of the proven lower bound); with one the S-curve's.
+  double duration() const { return jerk_ ? jerk_->duration : duration_; }
+  /// The J-free profile's time, and the proven lower bound of the J-free optimum.
+  double free_duration() const { return duration_; }
   double lower_bound() const { return lower_bound_; }
+  /// The averaging window of the jerk-limited motion (seconds; 0 without a jerk limit).
+  double jerk_window() const { return jerk_ ? jerk_->tau : 0.0; }
   double travelled() const { return travelled_; }
   std::size_t interval_count() const { return intervals_; }
 
@@ -101,18 +135,19 @@ class TimeOptimalProfile {
     double speed;  ///< v
     double accel;  ///< tangential acceleration
   };
-  /// The state at time t in [0, duration()].
+  /// The state of the motion at time t in [0, duration()].
   /// @throws Error (invalid_argument) for t outside.
   State at(double t) const;
 
+  /// The J-free profile's pieces and where a different limit takes over on it.
   const std::vector<ProfilePiece>& pieces() const { return pieces_; }
   std::vector<SwitchPoint> switch_points() const;
 
-  /// Largest values the profile reaches: speed, |tangential acceleration|, normal acceleration,
-  /// and per axis |velocity| and |acceleration| (measured at each piece's ends and middle with
-  /// the path's own geometry; the bounds hold everywhere by construction).
+  /// Largest values the motion reaches: speed, |tangential acceleration|, normal acceleration,
+  /// per axis |velocity| and |acceleration|, and |jerk| (measured at each piece's ends and middle
+  /// with the path's own geometry, the jerk exactly; the bounds hold everywhere by construction).
   struct Peaks {
-    LimitPeak speed, accel, a_normal;
+    LimitPeak speed, accel, a_normal, jerk;
     std::vector<LimitPeak> axis_v, axis_a;
   };
   Peaks peaks() const;
@@ -124,6 +159,8 @@ class TimeOptimalProfile {
   double travelled_ = 0.0, duration_ = 0.0, lower_bound_ = 0.0;
   std::size_t intervals_ = 0;
   std::vector<ProfilePiece> pieces_;
+
+  std::optional<detail::JerkMotion> jerk_;
 };
 
 }  // namespace splinepace

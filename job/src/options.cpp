@@ -169,7 +169,8 @@ Rule rule_of(const Given& g, const OptionInputs& inputs) {
   only("ease", "ease");
   only("speed-expr", "speed");
   only("features", "speed");
-  for (const char* o : {"v-max", "a-max", "a-normal", "axis-v-max", "axis-a-max", "v-start", "v-end"}) only(o, "limits");
+  for (const char* o : {"v-max", "a-max", "a-normal", "j-max", "axis-v-max", "axis-a-max", "v-start", "v-end"})
+    only(o, "limits");
   only("curv-measure", "curvature");
   only("measure", "curvature");
   only("floor", "curvature");
@@ -218,6 +219,7 @@ Rule rule_of(const Given& g, const OptionInputs& inputs) {
     r.limits.v_max = *v;
     r.limits.a_max = number(g, "a-max");
     r.limits.a_normal = number(g, "a-normal");
+    r.limits.j_max = number(g, "j-max");
     r.limits.axis_v_max = number_list(g, "axis-v-max");
     r.limits.axis_a_max = number_list(g, "axis-a-max");
     r.limits.v_start = number(g, "v-start").value_or(0.0);
@@ -226,7 +228,7 @@ Rule rule_of(const Given& g, const OptionInputs& inputs) {
       usage_error("--rule limits needs an acceleration limit: --a-max A or --axis-a-max X,Y[,Z]");
     for (const auto& [name, value] :
          {std::pair{"v-max", std::optional<double>(r.limits.v_max)}, std::pair{"a-max", r.limits.a_max},
-          std::pair{"a-normal", r.limits.a_normal}})
+          std::pair{"a-normal", r.limits.a_normal}, std::pair{"j-max", r.limits.j_max}})
       if (value && !(*value > 0.0)) usage_error(std::string("--") + name + " " + short_number(*value) + " must be > 0");
     for (const auto& [name, list] : {std::pair{"axis-v-max", &r.limits.axis_v_max}, std::pair{"axis-a-max", &r.limits.axis_a_max}})
       for (const double x : *list)
@@ -382,6 +384,9 @@ const std::vector<OptionInfo>& sample_options() {
         {"v-max", "V", group_rule, "limits: the largest speed (length units per second)"},
         {"a-max", "A", group_rule, "limits: the largest tangential acceleration"},
         {"a-normal", "A", group_rule, "limits: the largest normal (centripetal) acceleration v^2 kappa (default --a-max)"},
+        {"j-max", "J", group_rule,
+         "limits: the largest jerk d a_t/dt (an S-curve: the moving average of a tighter profile; not time-optimal, "
+         "the summary gives the J-free time beside it)"},
         {"axis-v-max", "X,Y[,Z]", group_rule, "limits: the largest velocity along each axis"},
         {"axis-a-max", "X,Y[,Z]", group_rule, "limits: the largest acceleration along each axis"},
         {"v-start", "V", group_rule, "limits: the speed at the start (default 0)"},

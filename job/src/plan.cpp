@@ -168,6 +168,7 @@ nlohmann::json rule_summary(const SampleSpec& spec, const Plan& plan) {
     j["v_max"] = m.v_max;
     if (m.a_max) j["a_max"] = *m.a_max;
     if (m.a_normal) j["a_normal"] = *m.a_normal;
+    if (m.j_max) j["j_max"] = *m.j_max;
     if (!m.axis_v_max.empty()) j["axis_v_max"] = m.axis_v_max;
     if (!m.axis_a_max.empty()) j["axis_a_max"] = m.axis_a_max;
     j["v_start"] = m.v_start;

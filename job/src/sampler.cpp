@@ -419,14 +419,21 @@ void WalkSampler<D>::summarize(nlohmann::json& j, double measured) const {
       if (w.axis >= 0) e["axis"] = w.axis + 1;
       switches.push_back(e);
     }
-    const double T = p.duration();
+    const double T = p.duration(), free = p.free_duration();
     nlohmann::json l{{"traversal_time", T},
                      {"optimum_lower_bound", p.lower_bound()},
-                     {"optimality_gap_rel", (T - p.lower_bound()) / T},
+                     {"optimality_gap_rel", (free - p.lower_bound()) / free},
                      {"intervals", p.interval_count()},
                      {"pieces", p.pieces().size()},
                      {"peaks", {{"speed", peak(peaks.speed)}, {"accel", peak(peaks.accel)}, {"a_normal", peak(peaks.a_normal)}}},
                      {"switch_points", switches}};
+    if (p.jerk_window() > 0 || std::get<LimitsRule>(spec_.rule).limits.j_max) {
+      // The jerk-limited motion: the J-free optimum beside it, and how far from it.
+      l["free_traversal_time"] = free;
+      l["jerk_excess_rel"] = (T - free) / free;
+      l["jerk_window"] = p.jerk_window();
+      l["peaks"]["jerk"] = peak(peaks.jerk);
+    }
     if (!axis_v.empty()) l["peaks"]["axis_v"] = axis_v;
     if (!axis_a.empty()) l["peaks"]["axis_a"] = axis_a;
     if (timing_.fps_grid && count() >= 2) l["last_interval"] = T - motion_.time[count() - 2];
