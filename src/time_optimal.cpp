@@ -872,7 +872,9 @@ typename TimeOptimalProfile<D>::State TimeOptimalProfile<D>::at(double t) const 
     const PlanState now = plan_at(j, u);
     if (!(j.tau > 0)) return {now.s, now.v, now.a};
     const PlanState then = plan_at(j, u - j.tau);
-    const double s = static_cast<double>((now.area - then.area) / j.tau);
+    // The mean of s as the window's first s plus the mean distance beyond it (small: a rest
+    // keeps its s exactly).
+    const double s = then.s + static_cast<double>((now.area - then.area - static_cast<long double>(then.s) * j.tau) / j.tau);
     return {std::clamp(s, 0.0, travelled_), std::max(0.0, (now.s - then.s) / j.tau), (now.v - then.v) / j.tau};
   }
   const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t, [](double v, const ProfilePiece& p) { return v < p.t0; });

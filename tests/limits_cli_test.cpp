@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -105,6 +106,22 @@ TEST_F(Cli, LimitsStopAtACornerOfAPath) {
                         "0.5", "--fps", "10", "--summary-only"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NEAR(nlohmann::json::parse(r.out)["limits"]["traversal_time"].get<double>(), 18.0, 1e-9 * 18.0);
+  // With a jerk limit each leg is an S-curve (L/V + V/A + A/J) and the motion rests at the corner
+  // for the plan's stop (2A/J) less the window (A/J): T = 2 (L/V + V/A + A/J) + A/J = 19.5.
+  const Result j = run({"sample", "--svg-path", "M 0 0 L 10 0 L 10 10", "--rule", "limits", "--v-max", "2", "--a-max",
+                        "0.5", "--j-max", "1", "--fps", "10", "--columns", "time,s,speed,accel"});
+  ASSERT_EQ(j.status, 0) << j.err;
+  const auto rows = csv_rows(j.out);
+  const auto t = column(rows, "time"), s = column(rows, "s"), v = column(rows, "speed"), a = column(rows, "accel");
+  EXPECT_NEAR(t.back(), 19.5, 1e-9 * 19.5);
+  std::size_t resting = 0;  // between the ends, samples at rest: all at the corner (the knot's arc length)
+  for (std::size_t k = 1; k + 1 < t.size(); ++k)
+    if (v[k] == 0.0) {
+      EXPECT_NEAR(s[k], 10.0, 1e-14 * 10.0) << t[k];
+      EXPECT_EQ(a[k], 0.0) << t[k];
+      ++resting;
+    }
+  EXPECT_GE(resting, 4u) << "at rest at the corner for 0.5 s, sampled at 10 Hz";
 }
 
 // The a_normal and v_limit columns: a_normal is v^2 kappa, checked against the curvature of the
@@ -194,10 +211,13 @@ TEST_F(Cli, LimitsPlotDrawsTheSpeedUnderTheLimitCurve) {
 // limits; to rounding, 1e-9 of the limit. The last interval ends at T, the sum of the profile's
 // pieces: its clock may differ from the samples' by up to one rounding per piece (pieces x
 // 2.2e-16 x T, at most 2^21 pieces), which the shorter last step turns into a speed change.
+// Trials 4 and 5 add a jerk limit: the acceleration's change from sample to sample within J
+// times the step (the accel column is the motion's own, exactly; a difference of it is an
+// average of the jerk).
 TEST_F(Cli, LimitsHoldBetweenSamplesOnRandomCurvesIn2DAnd3D) {
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> step(-3.0, 3.0);
-  for (int trial = 0; trial < 4; ++trial) {
+  for (int trial = 0; trial < 6; ++trial) {
     const int dim = trial % 2 ? 3 : 2;
     std::string csv = dim == 3 ? "x,y,z\n" : "x,y\n";
     double p[3] = {0, 0, 0};
@@ -207,8 +227,12 @@ TEST_F(Cli, LimitsHoldBetweenSamplesOnRandomCurvesIn2DAnd3D) {
     }
     const std::string in = write("walk" + std::to_string(trial) + ".csv", csv);
     const double vmax = 1.5, amax = 0.8, an = 0.6, axv[3] = {1.2, 1.0, 1.1};
-    const Result r = run({"sample", "--in", in, "--rule", "limits", "--v-max", "1.5", "--a-max", "0.8", "--a-normal", "0.6",
-                          "--axis-v-max", dim == 3 ? "1.2,1.0,1.1" : "1.2,1.0", "--fps", "40"});
+    const bool jerk = trial >= 4;
+    const double jmax = 0.5;
+    std::vector<std::string> args{"sample", "--in", in, "--rule", "limits", "--v-max", "1.5", "--a-max", "0.8",
+                                  "--a-normal", "0.6", "--axis-v-max", dim == 3 ? "1.2,1.0,1.1" : "1.2,1.0", "--fps", "40"};
+    if (jerk) args.insert(args.end(), {"--j-max", "0.5"});
+    const Result r = run(args);
     ASSERT_EQ(r.status, 0) << r.err;
     const auto rows = csv_rows(r.out);
     const auto t = column(rows, "time"), v = column(rows, "speed"), acc = column(rows, "accel"),
@@ -232,6 +256,38 @@ TEST_F(Cli, LimitsHoldBetweenSamplesOnRandomCurvesIn2DAnd3D) {
       }
       EXPECT_LE(std::sqrt(chord) / h, vmax * (tol + slack)) << trial << " k " << k;
       EXPECT_LE(std::fabs(v[k] - v[k - 1]) / h, amax * (tol + slack)) << trial << " k " << k;
+      if (jerk) EXPECT_LE(std::fabs(acc[k] - acc[k - 1]) / h, jmax * (tol + slack)) << trial << " k " << k;
     }
+  }
+}
+
+// A jerk limit: the time does not depend on the frame rate, is no less than the J-free time (the
+// summary gives both), and a limit of 0 or one given without the limits rule is refused.
+TEST_F(Cli, JerkLimitedTimeIsTheSameAtEveryFrameRateAndNoLessThanWithoutIt) {
+  const std::string in = write("fig.csv", "x,y\n0,0\n4,3\n8,0\n12,-3\n16,0\n");
+  std::optional<double> first;
+  for (const char* fps : {"7", "40", "120"}) {
+    const Result r = run({"sample", "--in", in, "--rule", "limits", "--v-max", "2", "--a-max", "1", "--a-normal", "0.5",
+                          "--j-max", "1.5", "--fps", fps, "--summary-only"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto l = nlohmann::json::parse(r.out)["limits"];
+    const double T = l["traversal_time"], free = l["free_traversal_time"];
+    EXPECT_GE(T, free);
+    EXPECT_NEAR(l["jerk_excess_rel"].get<double>(), (T - free) / free, 1e-12);
+    EXPECT_LE(l["peaks"]["jerk"]["value"].get<double>(), 1.5 * (1 + 1e-9));
+    EXPECT_GT(l["jerk_window"].get<double>(), 0.0);
+    if (first) EXPECT_EQ(T, *first) << fps;
+    first = T;
+  }
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--rule", "limits", "--v-max", "2", "--a-max", "1", "--j-max", "0", "--fps", "10"},
+        std::vector<std::string>{"--rule", "limits", "--v-max", "2", "--a-max", "1", "--j-max", "-3", "--fps", "10"},
+        std::vector<std::string>{"--count", "5", "--j-max", "1"}}) {
+    std::vector<std::string> args{"sample", "--in", in};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const Result r = run(args);
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.err.find("--j-max"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
   }
 }

@@ -80,6 +80,7 @@ def sample(
     v_max: Optional[Number] = None,
     a_max: Optional[Number] = None,
     a_normal: Optional[Number] = None,
+    j_max: Optional[Number] = None,
     axis_v_max: Optional[Vector] = None,
     axis_a_max: Optional[Vector] = None,
     v_start: Optional[Number] = None,

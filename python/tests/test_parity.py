@@ -160,6 +160,10 @@ SAMPLE_CASES = [
      "--v-start", "0.2", "--count", "120", "--method", "fast"],
     ["--in", "@closed", "--end", "periodic", "--rule", "limits", "--v-max", "1", "--a-max", "0.5", "--laps", "2",
      "--fps", "20"],
+    ["--in", "@fig8", "--rule", "limits", "--v-max", "2", "--a-max", "0.05", "--a-normal", "0.01", "--j-max", "0.02",
+     "--fps", "10"],
+    ["--in", "@helix", "--rule", "limits", "--v-max", "1", "--axis-a-max", "0.5,0.5,0.4", "--j-max", "2",
+     "--v-start", "0.2", "--count", "120", "--threads", "2"],
 ]
 
 ERROR_CASES = [
@@ -191,6 +195,8 @@ ERROR_CASES = [
     ["--in", "@fig8", "--rule", "limits", "--v-max", "1", "--a-max", "1", "--duration", "3", "--fps", "10"],
     ["--in", "@fig8", "--rule", "limits", "--v-max", "1", "--a-max", "1", "--v-start", "2", "--fps", "10"],
     ["--in", "@fig8", "--count", "5", "--v-max", "1"],
+    ["--in", "@fig8", "--rule", "limits", "--v-max", "1", "--a-max", "1", "--j-max", "0", "--fps", "10"],
+    ["--in", "@fig8", "--count", "5", "--j-max", "1"],
 ]
 
 

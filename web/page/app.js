@@ -87,6 +87,7 @@
     if (rule === 'limits') {
       args.push('--v-max', value('v-max'), '--a-max', value('a-max'));
       if (value('a-normal') !== '') args.push('--a-normal', value('a-normal'));
+      if (value('j-max') !== '') args.push('--j-max', value('j-max'));
       if (value('axis-v-max').trim() !== '') args.push('--axis-v-max', value('axis-v-max').trim());
     }
     return args;
@@ -322,7 +323,9 @@
     if (s.fast) parts.push(`estimated bound ${fmt(s.fast.estimated_error_bound_rel_step)} of a step`);
     if (s.paper) parts.push(`spacing error max ${fmt(s.paper.max_rel_spacing_error)}, RMS ${fmt(s.paper.rms_rel_spacing_error)} of a step`);
     if (s.time) parts.push(`${fmt(s.time.duration)} s at ${fmt(s.time.fps)} fps`);
-    if (s.limits) parts.push(`fastest within the limits: ${fmt(s.limits.traversal_time)} s (optimum ≥ ${fmt(s.limits.optimum_lower_bound)} s)`);
+    if (s.limits && s.limits.free_traversal_time !== undefined)
+      parts.push(`within the limits and the jerk limit: ${fmt(s.limits.traversal_time)} s (without it ${fmt(s.limits.free_traversal_time)} s)`);
+    else if (s.limits) parts.push(`fastest within the limits: ${fmt(s.limits.traversal_time)} s (optimum ≥ ${fmt(s.limits.optimum_lower_bound)} s)`);
     out.textContent = parts.join(' · ');
   }
 

@@ -157,12 +157,27 @@ test('the limits rule: its fields, the time it finds, the speed under the limit 
     const limit = await page.locator('#speed-plot polyline.limit').getAttribute('points');
     assert.equal(limit.trim().split(/\s+/).length, run.length);
     assert.match(await page.textContent('#summary'), /fastest within the limits: [0-9.]+ s/);
+    // A jerk limit: an S-curve that takes longer, its acceleration changing by at most J per
+    // second from sample to sample (a difference is an average of the jerk over its step).
+    const free = s.limits.traversal_time;
+    await fill('j-max', '1');
+    assert.equal(await errorText(), '');
+    const sj = await page.evaluate(() => window.splinepacePage.state.run.summary);
+    assert.ok(sj.limits.traversal_time >= free && sj.limits.free_traversal_time === free);
+    const jerky = await samples();
+    for (let k = 1; k < jerky.length; k++) {
+      const dt = jerky[k].time - jerky[k - 1].time;
+      assert.ok(Math.abs(jerky[k].accel - jerky[k - 1].accel) <= 1 * dt * (1 + 1e-9) + 1e-12, `jerk at sample ${k}`);
+    }
+    assert.match(await page.textContent('#summary'), /within the limits and the jerk limit: [0-9.]+ s \(without it [0-9.]+ s\)/);
+    await fill('j-max', '');
     // A bad limit is the library's one-line error, shown in the page.
     await fill('a-max', '-1');
     assert.match(await errorText(), /--a-max/);
   } finally {  // the tests after this one start from the uniform rule
     await fill('a-max', '0.5');
     await fill('a-normal', '');
+    await fill('j-max', '');
     await choose('rule', 'uniform');
   }
   assert.equal(await page.locator('#count').isVisible(), true);
