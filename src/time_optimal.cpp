@@ -494,7 +494,11 @@ Solution solve(const std::vector<double>& s, const std::vector<Interval>& interv
     for (std::size_t q = 0; q + 1 < m; ++q) {
       const double d0 = cuts[q], d1 = cuts[q + 1];
       if (!(d1 > d0)) continue;
-      const double x0 = x_at(d0), x1 = x_at(d1), dt = piece_time(d1 - d0, x0, x1);
+      // At the interval's ends x is also under the knot's cap: the line from the backward value
+      // may miss it by a rounding (5e-17 for a stop, which sqrt makes a speed of 7e-9).
+      const double x0 = d0 == 0.0 ? std::min(x_at(d0), knot_cap[j]) : x_at(d0);
+      const double x1 = d1 == h ? std::min(x_at(d1), knot_cap[j + 1]) : x_at(d1);
+      const double dt = piece_time(d1 - d0, x0, x1);
       out.interval_low[j] = std::min({out.interval_low[j], x0, x1});
       if (keep_pieces) {
         // The line that holds the piece (lowest at its middle) gives its slope, exactly.

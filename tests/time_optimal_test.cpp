@@ -81,6 +81,37 @@ TEST(TimeOptimal, ConstantCurvatureCruisesAtTheNormalLimit) {
   EXPECT_LE((p.duration() - p.lower_bound()) / p.duration(), 1e-6);
 }
 
+// The same circle started and ended on the limit curve: the optimum rides it all the way (its
+// slope, ~0.01, is far within 2 a-max = 10), so T is the integral of sqrt(kappa / AN) ds, which
+// the test takes itself (5-point Gauss-Legendre on 16 parts of each segment, exact curvature of
+// the spline): to 1e-9, with the gap refined to 1e-10.
+TEST(TimeOptimal, CruiseAtTheNormalLimitIsTheIntegralOfTheLimitCurve) {
+  const CubicSpline<2> sp = circle(10.0);
+  const ArcLengthTable<2> table(sp);
+  MachineLimits m;
+  m.v_max = 100.0;
+  m.a_max = 5.0;
+  m.a_normal = 2.0;
+  m.gap_tolerance = 1e-10;
+  const std::size_t last = sp.path_segment_count() - 1;
+  m.v_start = m.v_end = std::min(speed_limit(sp, {0, 0.0}, m), speed_limit(sp, {last, sp.segments()[last].h}, m));
+  const TimeOptimalProfile<2> p(table, m);
+  const double x[] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+  const double w[] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
+  double want = 0.0;
+  for (std::size_t seg = 0; seg <= last; ++seg) {
+    const double h = sp.segments()[seg].h;
+    for (int part = 0; part < 16; ++part)
+      for (int q = 0; q < 5; ++q) {
+        const double t = h * (part + 0.5 + 0.5 * x[q]) / 16;
+        const Vec<2> d1 = sp.derivative(seg, t, 1), d2 = sp.derivative(seg, t, 2);
+        const double speed = norm(d1), kappa = std::fabs(d1[0] * d2[1] - d1[1] * d2[0]) / (speed * speed * speed);
+        want += 0.5 * w[q] * (h / 16) * std::sqrt(kappa / *m.a_normal) * speed;
+      }
+  }
+  EXPECT_NEAR(p.duration(), want, 1e-9 * want);
+}
+
 TEST(TimeOptimal, EachAxisVelocityLimitBinds) {
   // A diagonal line: |v T_x| = v cos(30 deg) <= 2 binds before v-max.
   const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
@@ -95,6 +126,25 @@ TEST(TimeOptimal, EachAxisVelocityLimitBinds) {
     const TimeOptimalProfile<2> p(table, m);
     const double v = 1.0 / (axis == 0 ? c : s), L = 10.0;
     const double want = L / v + v;  // accelerate at 1 to v and back: v^2 / A <= L
+    EXPECT_NEAR(p.duration(), want, 1e-9 * want) << axis;
+  }
+}
+
+TEST(TimeOptimal, EachAxisAccelerationLimitBinds) {
+  // The same diagonal: |a_t T_i| <= A_i (no normal part on a line) lets the tangential
+  // acceleration reach A_i / |T_i| only, under a-max.
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  const CubicSpline<2> sp = fit_cubic_spline<2>(test::to_vecs<2>({{0, 0}, {5 * c, 5 * s}, {10 * c, 10 * s}}), {});
+  const ArcLengthTable<2> table(sp);
+  for (int axis = 0; axis < 2; ++axis) {
+    MachineLimits m;
+    m.v_max = 2.0;
+    m.a_max = 10.0;
+    m.axis_a_max = {100.0, 100.0};
+    m.axis_a_max[static_cast<std::size_t>(axis)] = 0.5;
+    const TimeOptimalProfile<2> p(table, m);
+    const double a = 0.5 / (axis == 0 ? c : s), L = 10.0, v = m.v_max;
+    const double want = L / v + v / a;  // v^2 / a <= L
     EXPECT_NEAR(p.duration(), want, 1e-9 * want) << axis;
   }
 }
