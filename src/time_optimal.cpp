@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "splinepace/error.hpp"
+#include "splinepace/large_allocator.hpp"
 
 namespace splinepace {
 
@@ -29,6 +30,12 @@ const char* limit_name(LimitKind kind) {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// The per-interval arrays, rebuilt each round of refinement (hundreds of MB at the cap of
+/// intervals): huge-page backed and reused (large_allocator.hpp), since fresh 4 KiB pages cost
+/// more than the work (measured: page faults and copies took 70 % of a 10^4-segment profile).
+template <class T>
+using Big = LargeVector<T>;
 
 [[noreturn]] void bad(const std::string& what) { throw Error(ErrorCode::invalid_argument, what); }
 [[noreturn]] void infeasible(const std::string& what) { throw Error(ErrorCode::computation_failed, what); }
@@ -410,50 +417,52 @@ struct Interval {
 /// knot_cap[n] at the end): the corners, the start and end speeds. Returns the pieces (times
 /// from 0) and, per interval, the time spent in it.
 struct Solution {
-  std::vector<ProfilePiece> pieces;
-  std::vector<double> interval_time, interval_low;  // time in, and lowest x on, each interval
+  Big<ProfilePiece> pieces;
+  Big<double> interval_time, interval_low;  // time in, and lowest x on, each interval
   double total = 0.0;
   bool feasible = true;
 };
 
 /// `floor[j]`: a lower bound of the optimal motion on interval j (the conservative solution's
 /// lowest x there), for the relaxed problem's axis ranges; empty for the conservative problem.
-Solution solve(const std::vector<double>& s, const std::vector<Interval>& intervals, bool conservative,
-               const std::vector<double>& knot_cap, const std::vector<double>& floor, bool keep_pieces) {
+Solution solve(const Big<double>& s, const Big<Interval>& intervals, bool conservative, const Big<double>& knot_cap,
+               const Big<double>& floor, bool keep_pieces) {
   const std::size_t n = s.size() - 1, per_lap = intervals.size();
-  // Each interval's allowance with its caps clipped to the slopes for their own range.
-  std::vector<Allowed> allow(n);
-  for (std::size_t j = 0; j < n; ++j) {
+  // Each interval's allowance with its caps clipped to the slopes for their own range, made
+  // where it is needed (each pass over the intervals) rather than kept: an array of them is
+  // hundreds of MB of fresh memory per solve at the cap of intervals, slower than the clipping.
+  const auto allowed = [&](std::size_t j) {
     const double h = s[j + 1] - s[j];
-    Allowed& al = allow[j];
-    al = conservative ? intervals[j % per_lap].conservative : intervals[j % per_lap].relaxed;
+    Allowed al = conservative ? intervals[j % per_lap].conservative : intervals[j % per_lap].relaxed;
     const double top = al.top(h), low = conservative ? std::max(0.0, al.bottom(h)) : (floor.empty() ? 0.0 : floor[j]);
     al.clip(h, al.slopes(low, top));
-  }
+    return al;
+  };
   // Each curve takes the slope allowed for the x it can reach on the interval: from where it
   // enters (`enter`) up to that plus the largest slope there times the length, so the ranges of
   // the axis limits hold (the curve never leaves them).
-  const auto curve_slopes = [&](std::size_t j, double enter, bool rising) {
+  const auto curve_slopes = [&](const Allowed& al, std::size_t j, double enter, bool rising) {
     const double h = s[j + 1] - s[j];
-    const Allowed& al = allow[j];
     const double top = al.top(h), low = conservative ? std::min(enter, top) : (floor.empty() ? 0.0 : floor[j]);
     const Allowed::Slopes widest = al.slopes(low, conservative ? low : top);
     const double reach = std::min(top, enter + (rising ? widest.rise : widest.fall) * h);
     return al.slopes(low, reach);
   };
-  std::vector<double> forward(n + 1), backward(n + 1);
-  std::vector<Allowed::Slopes> rise(n), fall(n);
+  Big<double> forward(n + 1), backward(n + 1);
+  Big<Allowed::Slopes> rise(n), fall(n);
   forward[0] = knot_cap[0];
   for (std::size_t j = 0; j < n; ++j) {
     const double h = s[j + 1] - s[j];
-    rise[j] = curve_slopes(j, forward[j], true);
-    forward[j + 1] = std::min({forward[j] + rise[j].rise * h, allow[j].cap(h), knot_cap[j + 1]});
+    const Allowed al = allowed(j);
+    rise[j] = curve_slopes(al, j, forward[j], true);
+    forward[j + 1] = std::min({forward[j] + rise[j].rise * h, al.cap(h), knot_cap[j + 1]});
   }
   backward[n] = knot_cap[n];
   for (std::size_t j = n; j-- > 0;) {
     const double h = s[j + 1] - s[j];
-    fall[j] = curve_slopes(j, backward[j + 1], false);
-    backward[j] = std::min({backward[j + 1] + fall[j].fall * h, allow[j].cap(0.0), knot_cap[j]});
+    const Allowed al = allowed(j);
+    fall[j] = curve_slopes(al, j, backward[j + 1], false);
+    backward[j] = std::min({backward[j + 1] + fall[j].fall * h, al.cap(0.0), knot_cap[j]});
   }
   Solution out;
   out.interval_time.resize(n);
@@ -461,7 +470,7 @@ Solution solve(const std::vector<double>& s, const std::vector<Interval>& interv
   double t = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
     const double a = s[j], h = s[j + 1] - s[j], g = std::max(rise[j].rise, fall[j].fall);
-    const Allowed& al = allow[j];
+    const Allowed al = allowed(j);
     // The lines over ds in [0, h]: the caps, the rise from the forward value, the fall to the
     // backward one; x is their minimum, linear between their crossings.
     std::array<CapLine, kMaxLines + 2> lines;
@@ -554,9 +563,8 @@ double largest_change(const detail::JerkMotion& j, double tau) {
 
 /// For each j, the least value[k] over k in [lo[j], hi[j]] (both non-decreasing in j, with
 /// lo[j] <= j <= hi[j]): a sliding window's minima.
-std::vector<double> window_minima(const std::vector<double>& value, const std::vector<std::size_t>& lo,
-                                  const std::vector<std::size_t>& hi) {
-  std::vector<double> out(value.size());
+Big<double> window_minima(const Big<double>& value, const Big<std::size_t>& lo, const Big<std::size_t>& hi) {
+  Big<double> out(value.size());
   std::deque<std::size_t> q;
   std::size_t next = 0;
   for (std::size_t j = 0; j < value.size(); ++j) {
@@ -572,8 +580,8 @@ std::vector<double> window_minima(const std::vector<double>& value, const std::v
 
 /// The jerk-limited motion (time_optimal.hpp): the plan under the bounds tightened over the
 /// longest window, on the J-free profile's final intervals `s` (laps laid out), and its window.
-detail::JerkMotion jerk_limited(const std::vector<double>& s, const std::vector<Interval>& intervals,
-                                const std::vector<double>& knot_cons, const MachineLimits& m, double travelled_) {
+detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& intervals, const Big<double>& knot_cons,
+                                const MachineLimits& m, double travelled_) {
   const double J = *m.j_max;
   // The largest |a_t| the limits allow: a-max, and |a_t| <= |a| <= |(A_1, .., A_D)| from the
   // axes (the acceleration is a_t T + v^2 c, c normal to T). The window is at most twice that
@@ -589,7 +597,7 @@ detail::JerkMotion jerk_limited(const std::vector<double>& s, const std::vector<
   // Per interval: the lowest x its caps allow, and the accelerations allowed for every x up to
   // that (with axis-a limits a little under it, so that the range does not close at the cap).
   const double keep = m.axis_a_max.empty() ? 1.0 : 0.95;
-  std::vector<double> bottom(count), rise(count), fall(count);
+  Big<double> bottom(count), rise(count), fall(count);
   for (std::size_t j = 0; j < count; ++j) {
     const Allowed& al = intervals[j % n].conservative;
     bottom[j] = std::max(0.0, al.bottom(s[j + 1] - s[j]));
@@ -598,7 +606,7 @@ detail::JerkMotion jerk_limited(const std::vector<double>& s, const std::vector<
     fall[j] = band.fall;
   }
   // Each interval's window: the intervals within `span` of it.
-  std::vector<std::size_t> lo(count), hi(count);
+  Big<std::size_t> lo(count), hi(count);
   for (std::size_t j = 0, a = 0, b = 0; j < count; ++j) {
     while (s[a + 1] <= s[j] - span) ++a;
     while (b + 1 < count && s[b + 1] < s[j + 1] + span) ++b;
@@ -607,8 +615,8 @@ detail::JerkMotion jerk_limited(const std::vector<double>& s, const std::vector<
   }
   const auto low_cap = window_minima(bottom, lo, hi), low_rise = window_minima(rise, lo, hi),
              low_fall = window_minima(fall, lo, hi);
-  std::vector<Interval> plan(count);
-  std::vector<double> knot(count + 1);
+  Big<Interval> plan(count);
+  Big<double> knot(count + 1);
   const double start2 = m.v_start * m.v_start, end2 = m.v_end * m.v_end;
   for (std::size_t j = 0; j < count; ++j) {
     const Interval& iv = intervals[j % n];
@@ -752,7 +760,11 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
     if (!(cosine > 1.0 - 1e-12)) corner[i + 1] = 1;
   }
 
-  std::vector<Interval> intervals;
+  Big<Interval> intervals;
+#if !defined(__EMSCRIPTEN__)  // (WebAssembly's memory is not reserved lazily)
+  // Room for the cap (reserved memory that is never written costs nothing): no copy as it grows.
+  intervals.reserve(std::min<std::size_t>(limits.max_intervals, std::size_t{1} << 22) + 4 * segments);
+#endif
   const auto make = [&](std::size_t seg, double t0, double t1, double s0, double s1) {
     const auto [cons, relax] = allowances(spline.segments()[seg], t0, t1, s0, s1, limits);
     return Interval{seg, t0, t1, s0, s1, cons, relax};
@@ -770,7 +782,7 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
   }
 
   Solution best;
-  std::vector<double> s, knot_cons, knot_relax;  // the last round's, for the jerk-limited plan
+  Big<double> s, knot_cons, knot_relax;  // the last round's, for the jerk-limited plan
   for (;;) {
     // The intervals over every lap, their knots and caps.
     const std::size_t n = intervals.size();
@@ -803,7 +815,7 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
     const Solution upper = solve(s, intervals, true, knot_cons, {}, false);
     // The optimum is at least the conservative motion (the feasible motions' pointwise maximum
     // is feasible and optimal): its lowest x on each interval bounds the relaxed axis ranges.
-    std::vector<double> floor = upper.interval_low;
+    Big<double> floor = upper.interval_low;
     for (double& f : floor)
       if (!std::isfinite(f) || !upper.feasible) f = 0.0;
     const Solution lower = solve(s, intervals, false, knot_relax, floor, false);
@@ -830,35 +842,42 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
       break;
     }
     // Halve the intervals that hold most of the gap (an infeasible one holds all of it).
-    std::vector<double> share(n, 0.0);
+    Big<double> share(n, 0.0);
     for (std::size_t at = 0; at < n * laps; ++at) {
       const double d = upper.interval_time[at] - lower.interval_time[at];
       share[at % n] += std::isfinite(d) ? std::max(0.0, d) : kInf;
     }
     const double threshold = std::isfinite(gap) ? 0.5 * gap / static_cast<double>(n) : 0.0;
-    std::vector<Interval> next;
-    next.reserve(2 * n);
+    Big<char> split(n);
+    std::size_t splits = 0;
     for (std::size_t j = 0; j < n; ++j) {
       const Interval& iv = intervals[j];
-      const bool split = std::isfinite(gap) ? share[j] > threshold : !std::isfinite(share[j]);
-      if (!split || !(iv.t1 - iv.t0 > 1e-14 * spline.segments()[iv.segment].h)) {
-        next.push_back(iv);
-        continue;
-      }
-      const double tm = 0.5 * (iv.t0 + iv.t1), sm = table.length_at(SegmentParam{iv.segment, tm});
-      next.push_back(make(iv.segment, iv.t0, tm, iv.s0, sm));
-      next.push_back(make(iv.segment, tm, iv.t1, sm, iv.s1));
+      split[j] = (std::isfinite(gap) ? share[j] > threshold : !std::isfinite(share[j])) &&
+                 iv.t1 - iv.t0 > 1e-14 * spline.segments()[iv.segment].h;
+      splits += static_cast<std::size_t>(split[j]);
     }
-    if (next.size() == n) {  // nothing left to split: the gap is what it is
+    if (splits == 0) {  // nothing left to split: the gap is what it is
       intervals_ = n;
       best = solve(s, intervals, true, knot_cons, {}, true);
       lower_bound_ = lower.total;
       if (!best.feasible) infeasible("no motion within the limits found: the path turns too sharply for them");
       break;
     }
-    intervals.swap(next);
+    // In place, from the last interval back: each becomes one or two, so none is overwritten
+    // before it is read (no second array of intervals to fill with fresh memory).
+    intervals.resize(n + splits);
+    for (std::size_t j = n, w = n + splits; j-- > 0;) {
+      const Interval iv = intervals[j];
+      if (!split[j]) {
+        intervals[--w] = iv;
+        continue;
+      }
+      const double tm = 0.5 * (iv.t0 + iv.t1), sm = table.length_at(SegmentParam{iv.segment, tm});
+      intervals[--w] = make(iv.segment, tm, iv.t1, sm, iv.s1);
+      intervals[--w] = make(iv.segment, iv.t0, tm, iv.s0, sm);
+    }
   }
-  pieces_ = std::move(best.pieces);
+  pieces_.assign(best.pieces.begin(), best.pieces.end());
   duration_ = best.total;
   if (limits.j_max) jerk_ = jerk_limited(s, intervals, knot_cons, limits, travelled_);
 }
