@@ -581,7 +581,7 @@ Big<double> window_minima(const Big<double>& value, const Big<std::size_t>& lo, 
 /// The jerk-limited motion (time_optimal.hpp): the plan under the bounds tightened over the
 /// longest window, on the J-free profile's final intervals `s` (laps laid out), and its window.
 detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& intervals, const Big<double>& knot_cons,
-                                const MachineLimits& m, double travelled_) {
+                                const Big<ProfilePiece>& above, const MachineLimits& m, double travelled_) {
   const double J = *m.j_max;
   // The largest |a_t| the limits allow: a-max, and |a_t| <= |a| <= |(A_1, .., A_D)| from the
   // axes (the acceleration is a_t T + v^2 c, c normal to T). The window is at most twice that
@@ -592,7 +592,7 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
     for (const double A : m.axis_a_max) q += A * A;
     reach = std::min(reach, std::sqrt(q));
   }
-  const double tau_most = 2.0 * reach / J, span = m.v_max * tau_most;
+  const double tau_most = 2.0 * reach / J;
   const std::size_t n = intervals.size(), count = s.size() - 1;
   // Per interval: the lowest x its caps allow, and the accelerations allowed for every x up to
   // that (with axis-a limits a little under it, so that the range does not close at the cap).
@@ -605,13 +605,37 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
     rise[j] = band.rise;
     fall[j] = band.fall;
   }
-  // Each interval's window: the intervals within `span` of it.
+  // Each interval's window: the intervals the averaged motion can be on while the plan is on
+  // this one, i.e. within the distance the plan travels in tau_most before and after. The plan
+  // is a feasible motion of the path, so it is under the optimum, which is under the relaxed
+  // problem's profile `above` (whose problem admits every feasible motion): so the plan covers
+  // less distance in any time from any place than `above` does, whose distances serve (far
+  // less than V tau_most where the motion is slow).
+  const Big<ProfilePiece>& free = above;
+  const auto free_time = [&](std::size_t& k, double at) {  // the profile's time at arc length `at`
+    while (k + 1 < free.size() && free[k].s1 <= at) ++k;
+    const ProfilePiece& p = free[k];
+    const double ds = std::clamp(at - p.s0, 0.0, p.s1 - p.s0);
+    return p.t0 + piece_time(ds, p.x0, std::max(0.0, p.x0 + p.slope * ds));
+  };
+  const auto free_place = [&](std::size_t& k, double t) {  // and its arc length at time t (clipped to the path)
+    if (t <= 0.0) return 0.0;
+    while (k + 1 < free.size() && free[k + 1].t0 <= t) ++k;
+    const ProfilePiece& p = free[k];
+    const double va = std::sqrt(p.x0), a = 0.5 * p.slope, dt = t - p.t0, v = std::max(0.0, va + a * dt);
+    return std::min(p.s1, p.s0 + 0.5 * (va + v) * dt);
+  };
   Big<std::size_t> lo(count), hi(count);
-  for (std::size_t j = 0, a = 0, b = 0; j < count; ++j) {
-    while (s[a + 1] <= s[j] - span) ++a;
-    while (b + 1 < count && s[b + 1] < s[j + 1] + span) ++b;
-    lo[j] = a;
-    hi[j] = std::max(b, j);
+  {
+    std::size_t k0 = 0, k1 = 0, p0 = 0, p1 = 0;
+    for (std::size_t j = 0, a = 0, b = 0; j < count; ++j) {
+      const double from = free_place(p0, free_time(k0, s[j]) - tau_most);
+      const double to = free.empty() ? travelled_ : free_place(p1, free_time(k1, s[j + 1]) + tau_most);
+      while (a < j && s[a + 1] <= from) ++a;
+      while (b + 1 < count && s[b + 1] < to) ++b;
+      lo[j] = a;
+      hi[j] = std::max(b, j);
+    }
   }
   const auto low_cap = window_minima(bottom, lo, hi), low_rise = window_minima(rise, lo, hi),
              low_fall = window_minima(fall, lo, hi);
@@ -783,6 +807,7 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
 
   Solution best;
   Big<double> s, knot_cons, knot_relax;  // the last round's, for the jerk-limited plan
+  Big<ProfilePiece> above;                // and the relaxed problem's profile (above every feasible motion)
   for (;;) {
     // The intervals over every lap, their knots and caps.
     const std::size_t n = intervals.size();
@@ -837,6 +862,7 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
                    " after " + std::to_string(n) + " intervals: the path turns too sharply there for the limits");
       }
       best = solve(s, intervals, true, knot_cons, {}, true);
+      if (limits.j_max) above = solve(s, intervals, false, knot_relax, floor, true).pieces;
       lower_bound_ = lower.total;
       intervals_ = n;
       break;
@@ -859,6 +885,7 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
     if (splits == 0) {  // nothing left to split: the gap is what it is
       intervals_ = n;
       best = solve(s, intervals, true, knot_cons, {}, true);
+      if (limits.j_max) above = solve(s, intervals, false, knot_relax, floor, true).pieces;
       lower_bound_ = lower.total;
       if (!best.feasible) infeasible("no motion within the limits found: the path turns too sharply for them");
       break;
@@ -879,7 +906,7 @@ TimeOptimalProfile<D>::TimeOptimalProfile(const ArcLengthTable<D>& table, const 
   }
   pieces_.assign(best.pieces.begin(), best.pieces.end());
   duration_ = best.total;
-  if (limits.j_max) jerk_ = jerk_limited(s, intervals, knot_cons, limits, travelled_);
+  if (limits.j_max) jerk_ = jerk_limited(s, intervals, knot_cons, above, limits, travelled_);
 }
 
 template <int D>

@@ -24,11 +24,13 @@
 // With a jerk limit J (|d a_t / dt| <= J) the motion is the moving average, over a window of
 // tau seconds, of a plan made as above under tighter bounds (a finite-impulse-response S-curve:
 // the averaged acceleration changes by at most the plan's largest change over tau, divided by
-// tau, which tau is chosen to keep within J). Averaging over tau mixes the plan's states over at
-// most Delta = V tau of path on either side, so the plan keeps, on each interval, the lowest cap
-// and the narrowest acceleration range within Delta of it (the range valid for every x under
-// the caps): an average of speeds under a cap stays under it, an average of accelerations in a
-// range stays in it, so every limit holds at every instant of the averaged motion too. The plan
+// tau, which tau is chosen to keep within J). Averaging over tau mixes the plan's states of tau
+// before and after, so the plan keeps, on each interval, the lowest cap and the narrowest
+// acceleration range within the distance it can travel in tau on either side (the range valid
+// for every x under the caps; that distance from the relaxed problem's profile, which is above
+// every feasible motion): an average of speeds under a cap stays under it, an average of
+// accelerations in a range stays in it, so every limit holds at every instant of the averaged
+// motion too. The plan
 // stops for 2 A / J at each corner (so the average comes to rest there), and a start or end speed
 // above 0 is held for V0 tau (V1 tau) of path. Not time-optimal (third-order optimality is open
 // research): duration() is the plan's time plus tau (less tau/2 for each end that is not at
