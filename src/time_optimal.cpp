@@ -187,6 +187,9 @@ constexpr std::size_t kMaxLines = 8;  // v-max, a-normal, axis-v and axis-a per 
 struct Allowed {
   std::array<CapLine, kMaxLines> lines;
   std::size_t count = 0;
+  /// (conservative) A constant under the limit curve on the whole interval: per term the better
+  /// of its chord's lower end and its bound from the geometry's range, the least over the terms.
+  double level = kInf;
   /// The slopes of x allowed on the interval while x stays in [xl, xh]: rising (twice the
   /// largest acceleration) and falling (twice the largest deceleration), from a-max and, per
   /// axis, -A_i <= a_t T_i + x c_i <= A_i with T_i, c_i in their signed ranges: the conservative
@@ -381,6 +384,7 @@ std::pair<Allowed, Allowed> allowances(const Segment<D>& seg, double t0, double 
       }
       if (!(line.value < kInf)) continue;
       a.lines[a.count++] = line;
+      a.level = std::min(a.level, std::max(flat[k], std::min(line.value, line.value + line.slope * h)));
       top = std::min(top, std::max(line.value, line.value + line.slope * h));
     }
     // |a_t T_i + v^2 c_i| <= A_i: conservative |a_t| T_hi + x c_hi <= A_i; relaxed
@@ -600,7 +604,7 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
   Big<double> bottom(count), rise(count), fall(count);
   for (std::size_t j = 0; j < count; ++j) {
     const Allowed& al = intervals[j % n].conservative;
-    bottom[j] = std::max(0.0, al.bottom(s[j + 1] - s[j]));
+    bottom[j] = std::max(0.0, al.level);
     const Allowed::Slopes band = al.slopes(0.0, keep * bottom[j]);
     rise[j] = band.rise;
     fall[j] = band.fall;
@@ -655,10 +659,10 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
                                               std::tuple{holds_end, end2, "--v-end", m.v_end}})
       if (holds) {
         if (cap < x * (1 - 1e-12))
-          infeasible(std::string("with --j-max, ") + option + " " + std::to_string(v) +
-                     " must be allowed for " + std::to_string(0.5 * v * tau_most) + " of path from its end (the S-curve " +
-                     "starts and ends in a cruise): near arc length " + std::to_string(s[j]) + " the limits allow " +
-                     std::to_string(std::sqrt(cap)));
+          infeasible(std::string("with --j-max, ") + option + " " + std::to_string(v) + " must be allowed over " +
+                     std::to_string(0.5 * v * tau_most) + " of path (the S-curve starts and ends in a cruise), but " +
+                     "within reach of arc length " + std::to_string(s[j]) + " the limits allow at most " +
+                     std::to_string(std::sqrt(cap)) + ": lower it, or raise --j-max");
         cap = std::min(cap, x);
       }
     al.lines[0] = {cap, 0.0, iv.conservative.holding(0.0).kind, iv.conservative.holding(0.0).axis};

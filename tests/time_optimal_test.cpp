@@ -265,6 +265,25 @@ TEST(TimeOptimal, JerkLimitedStartAndEndSpeeds) {
     const double second = std::fabs(p.at(t + dt).speed - 2 * p.at(t).speed + p.at(t - dt).speed) / (dt * dt);
     EXPECT_LE(second, *m.j_max * (1 + 1e-9) + 4 * speed_rounding / (dt * dt)) << t;
   }
+  // Two laps of a closed circle, through the seam at speed: the same at both ends, the normal
+  // acceleration within its limit at 100 Hz, the jerk at most J.
+  const CubicSpline<2> ring = circle(10.0);
+  const ArcLengthTable<2> ring_table(ring);
+  MachineLimits r;
+  r.v_max = 5.0;
+  r.a_max = 1.0;
+  r.a_normal = 0.8;
+  r.j_max = 0.7;
+  r.v_start = 0.5;
+  r.v_end = 0.25;
+  const TimeOptimalProfile<2> q(ring_table, r, 2);
+  EXPECT_NEAR(q.at(0.0).speed, 0.5, 1e-12);
+  EXPECT_NEAR(q.at(0.0).accel, 0.0, 1e-12);
+  EXPECT_NEAR(q.at(q.duration() * (1 - 1e-15)).speed, 0.25, 1e-9);
+  EXPECT_GE(q.duration(), q.free_duration());
+  EXPECT_LE(q.peaks().jerk.value, 0.7 * (1 + 1e-12));
+  EXPECT_LE(q.peaks().a_normal.value, 0.8 * (1 + 1e-9));
+  EXPECT_GT(q.peaks().speed.value, 2.0) << "at speed through the seam";
 }
 
 TEST(TimeOptimal, BadLimitsAreRefused) {
