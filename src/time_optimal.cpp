@@ -1025,9 +1025,52 @@ double speed_limit(const CubicSpline<D>& spline, SegmentParam at, const MachineL
   return std::sqrt(*std::min_element(terms.begin(), terms.end()));
 }
 
+std::size_t fps_sample_count(double duration, double fps) {
+  if (!(fps > 0) || !std::isfinite(fps)) bad("--fps must be a number > 0 (got " + std::to_string(fps) + ")");
+  const double frames = std::ceil(duration * fps);
+  if (!(frames < 999999998.0)) bad("--fps gives more than 10^9 samples over the traversal time");
+  auto k = static_cast<std::size_t>(frames);
+  while (k > 1 && static_cast<double>(k - 1) / fps >= duration) --k;  // the times before T, then T
+  return std::max<std::size_t>(k, 1) + 1;
+}
+
+template <int D>
+Motion limits_motion(const TimeOptimalProfile<D>& profile, const TimeGrid& grid) {
+  if (grid.fps.has_value() == grid.count.has_value()) bad("limits_motion: give the grid's fps or its count, one of them");
+  if (grid.count && *grid.count < 2) bad("limits_motion: at least 2 samples (got " + std::to_string(*grid.count) + ")");
+  const double T = profile.duration(), travelled = profile.travelled();
+  const std::size_t m = grid.count ? *grid.count : fps_sample_count(T, *grid.fps);
+  Motion out;
+  out.fraction.resize(m);
+  out.rate.resize(m);
+  out.rate2.resize(m);
+  out.time.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const double t = k + 1 == m ? T
+                     : grid.fps ? std::min(T, static_cast<double>(k) / *grid.fps)
+                                : T * static_cast<double>(k) / static_cast<double>(m - 1);
+    const auto state = profile.at(t);
+    out.time[k] = t;
+    out.fraction[k] = k + 1 == m ? 1.0 : std::min(1.0, state.s / travelled);
+    out.rate[k] = state.speed * T / travelled;  // dq/dtheta with theta = t / T
+    out.rate2[k] = state.accel * T * T / travelled;
+  }
+  return out;
+}
+
+template <int D>
+Motion limits_motion(const ArcLengthTable<D>& table, const MachineLimits& limits, const TimeGrid& grid, std::size_t laps) {
+  return limits_motion(TimeOptimalProfile<D>(table, limits, laps), grid);
+}
+
 template class TimeOptimalProfile<2>;
 template class TimeOptimalProfile<3>;
 template double speed_limit<2>(const CubicSpline<2>&, SegmentParam, const MachineLimits&);
 template double speed_limit<3>(const CubicSpline<3>&, SegmentParam, const MachineLimits&);
+
+template Motion limits_motion<2>(const TimeOptimalProfile<2>&, const TimeGrid&);
+template Motion limits_motion<3>(const TimeOptimalProfile<3>&, const TimeGrid&);
+template Motion limits_motion<2>(const ArcLengthTable<2>&, const MachineLimits&, const TimeGrid&, std::size_t);
+template Motion limits_motion<3>(const ArcLengthTable<3>&, const MachineLimits&, const TimeGrid&, std::size_t);
 
 }  // namespace splinepace

@@ -12,6 +12,8 @@
 #include <tuple>
 
 #include "splinepace/error.hpp"
+#include "splinepace/placement.hpp"
+#include "splinepace/rules.hpp"
 #include "test_support.hpp"
 
 using namespace splinepace;
@@ -284,6 +286,35 @@ TEST(TimeOptimal, JerkLimitedStartAndEndSpeeds) {
   EXPECT_LE(q.peaks().jerk.value, 0.7 * (1 + 1e-12));
   EXPECT_LE(q.peaks().a_normal.value, 0.8 * (1 + 1e-9));
   EXPECT_GT(q.peaks().speed.value, 2.0) << "at speed through the seam";
+}
+
+// The profile as a rule's Motion, placed like any other: at --fps, times k / F and the last at
+// T; with a count, evenly over T; each sample where the profile says, at its speed.
+TEST(TimeOptimal, LimitsMotionIsARuleLikeTheOthers) {
+  const CubicSpline<2> sp = line(10.0);
+  const ArcLengthTable<2> table(sp);
+  MachineLimits m;
+  m.v_max = 2.0;
+  m.a_max = 0.5;
+  const TimeOptimalProfile<2> p(table, m);  // T = 10/2 + 2/0.5 = 9
+  const Motion at_fps = limits_motion(table, m, TimeGrid{3.0, std::nullopt});
+  ASSERT_EQ(at_fps.size(), 28u);  // 0, 1/3, ..., 26/3, then 9
+  EXPECT_EQ(at_fps.time[27], p.duration());
+  EXPECT_DOUBLE_EQ(at_fps.time[26], 26.0 / 3.0);
+  EXPECT_EQ(at_fps.fraction[27], 1.0);
+  const auto samples = place_exact(table, map_to_targets(at_fps.fraction, table.path_length()));
+  for (std::size_t k = 0; k < at_fps.size(); ++k) {
+    const auto state = p.at(at_fps.time[k]);
+    EXPECT_NEAR(samples[k].s, state.s, 1e-12 * 10.0) << k;
+    EXPECT_NEAR(at_fps.rate[k], state.speed * p.duration() / 10.0, 1e-12) << k;
+  }
+  const Motion even = limits_motion(p, TimeGrid{std::nullopt, 10});
+  ASSERT_EQ(even.size(), 10u);
+  EXPECT_DOUBLE_EQ(even.time[3], 3.0);
+  EXPECT_EQ(even.time[9], p.duration());
+  for (const TimeGrid bad : {TimeGrid{}, TimeGrid{3.0, 10}, TimeGrid{std::nullopt, 1}, TimeGrid{0.0, std::nullopt},
+                             TimeGrid{-2.0, std::nullopt}})
+    EXPECT_THROW((void)limits_motion(p, bad), Error);
 }
 
 TEST(TimeOptimal, BadLimitsAreRefused) {

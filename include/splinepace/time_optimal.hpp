@@ -44,6 +44,7 @@
 #include <vector>
 
 #include "splinepace/arc_length.hpp"
+#include "splinepace/motion.hpp"
 
 namespace splinepace {
 
@@ -164,5 +165,29 @@ class TimeOptimalProfile {
 
   std::optional<detail::JerkMotion> jerk_;
 };
+
+/// How a limits motion is sampled: at a controller's rate (`fps`: times k / fps while before the
+/// traversal time T, then the last sample at T exactly, so the last interval may be shorter), or
+/// `count` samples spaced evenly over T (first at 0, last at T).
+struct TimeGrid {
+  std::optional<double> fps;
+  std::optional<std::size_t> count;
+};
+
+/// The samples of `fps` over `duration` seconds: the times k / fps below it, then the duration.
+/// @throws Error (invalid_argument) unless fps > 0 and finite, or for more than 10^9.
+std::size_t fps_sample_count(double duration, double fps);
+
+/// The motion as a rule's Motion, as the other rules give it, so every method places it:
+/// fractions of the distance travelled, the rates in theta = t / T, and each sample's time.
+/// @throws Error (invalid_argument) unless the grid has exactly one of fps and count (>= 2).
+template <int D>
+Motion limits_motion(const TimeOptimalProfile<D>& profile, const TimeGrid& grid);
+
+/// The same from the path's table and the machine's limits (the profile made on the way).
+/// @throws Error as TimeOptimalProfile and the overload above.
+template <int D>
+Motion limits_motion(const ArcLengthTable<D>& table, const MachineLimits& limits, const TimeGrid& grid,
+                     std::size_t laps = 1);
 
 }  // namespace splinepace

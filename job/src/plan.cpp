@@ -247,34 +247,10 @@ Timing timing_on(const SampleSpec& spec, const Plan& plan, double travelled) {
 }
 
 
-std::size_t limits_count(double duration, double fps) {
-  const double frames = std::ceil(duration * fps);
-  if (!(frames < 999999998.0)) usage_error("--fps gives more than 10^9 samples over the traversal time");
-  auto k = static_cast<std::size_t>(frames);
-  while (k > 1 && static_cast<double>(k - 1) / fps >= duration) --k;  // the times before T, then T
-  return std::max<std::size_t>(k, 1) + 1;
-}
-
 template <int D>
 Motion limits_motion(const TimeOptimalProfile<D>& profile, const Timing& timing) {
-  const std::size_t m = timing.count;
-  const double T = profile.duration(), travelled = profile.travelled();
-  Motion out;
-  out.fraction.resize(m);
-  out.rate.resize(m);
-  out.rate2.resize(m);
-  out.time.resize(m);
-  for (std::size_t k = 0; k < m; ++k) {
-    const double t = k + 1 == m ? T
-                     : timing.fps_grid ? std::min(T, static_cast<double>(k) / *timing.fps)
-                                            : T * static_cast<double>(k) / static_cast<double>(m - 1);
-    const auto state = profile.at(t);
-    out.time[k] = t;
-    out.fraction[k] = k + 1 == m ? 1.0 : std::min(1.0, state.s / travelled);
-    out.rate[k] = state.speed * T / travelled;
-    out.rate2[k] = state.accel * T * T / travelled;
-  }
-  return out;
+  return timing.fps_grid ? splinepace::limits_motion(profile, TimeGrid{timing.fps, std::nullopt})
+                         : splinepace::limits_motion(profile, TimeGrid{std::nullopt, timing.count});
 }
 
 template Motion limits_motion<2>(const TimeOptimalProfile<2>&, const Timing&);

@@ -55,10 +55,6 @@ Timing timing_on(const SampleSpec& spec, const Plan& plan, double travelled);
 template <int D>
 Motion build_motion(const SampleSpec& spec, const Plan& plan, const Timing& timing, const Fitted<D>& f);
 
-/// The limits rule's samples at --fps F over a traversal of T seconds: the times k/F before T,
-/// then T (the last interval may be shorter).
-/// @throws Error (invalid_argument) for more than 10^9 samples.
-std::size_t limits_count(double duration, double fps);
 
 /// The limits rule's motion: samples at the times of `timing` (--fps, or --count M evenly over
 /// T), with the profile's speed and acceleration as the rates and the times themselves.

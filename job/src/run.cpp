@@ -118,7 +118,7 @@ nlohmann::json run_planned(const SampleSpec& spec, const Plan& plan, const Path&
 std::size_t sample_count(const SampleSpec& spec, const Path& path) {
   if (const auto* r = std::get_if<LimitsRule>(&spec.rule); r && !spec.count) {
     const double T = path.visit([&](const auto& f) { return TimeOptimalProfile(f.table, r->limits, spec.laps).duration(); });
-    return limits_count(T, *spec.fps);
+    return fps_sample_count(T, *spec.fps);
   }
   if (!spec.spacing) return sample_count(spec);
   return timing_on(spec, make_plan(spec), path.length() * static_cast<double>(spec.laps)).count;

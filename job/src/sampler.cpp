@@ -154,7 +154,7 @@ Timing limits_timing(const SampleSpec& spec, const Timing& given, const std::opt
     t.count = *spec.count;
     t.fps = static_cast<double>(t.count - 1) / T;
   } else {
-    t.count = limits_count(T, *spec.fps);
+    t.count = fps_sample_count(T, *spec.fps);
     t.fps = *spec.fps;
     t.fps_grid = true;
   }
