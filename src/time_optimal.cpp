@@ -623,7 +623,7 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
     return p.t0 + piece_time(ds, p.x0, std::max(0.0, p.x0 + p.slope * ds));
   };
   const auto free_place = [&](std::size_t& k, double t) {  // and its arc length at time t (clipped to the path)
-    if (t <= 0.0) return 0.0;
+    if (t <= 0.0) return 0.0;  // (before the start: the path's start)
     while (k + 1 < free.size() && free[k + 1].t0 <= t) ++k;
     const ProfilePiece& p = free[k];
     const double va = std::sqrt(p.x0), a = 0.5 * p.slope, dt = t - p.t0, v = std::max(0.0, va + a * dt);
@@ -633,7 +633,7 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
   {
     std::size_t k0 = 0, k1 = 0, p0 = 0, p1 = 0;
     for (std::size_t j = 0, a = 0, b = 0; j < count; ++j) {
-      const double from = free_place(p0, free_time(k0, s[j]) - tau_most);
+      const double from = free.empty() ? 0.0 : free_place(p0, free_time(k0, s[j]) - tau_most);
       const double to = free.empty() ? travelled_ : free_place(p1, free_time(k1, s[j + 1]) + tau_most);
       while (a < j && s[a + 1] <= from) ++a;
       while (b + 1 < count && s[b + 1] < to) ++b;
