@@ -610,77 +610,113 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
     fall[j] = band.fall;
   }
   // Each interval's window: the intervals the averaged motion can be on while the plan is on
-  // this one, i.e. within the distance the plan travels in tau_most before and after. The plan
-  // is a feasible motion of the path, so it is under the optimum, which is under the relaxed
-  // problem's profile `above` (whose problem admits every feasible motion): so the plan covers
-  // less distance in any time from any place than `above` does, whose distances serve (far
-  // less than V tau_most where the motion is slow).
-  const Big<ProfilePiece>& free = above;
-  const auto free_time = [&](std::size_t& k, double at) {  // the profile's time at arc length `at`
-    while (k + 1 < free.size() && free[k].s1 <= at) ++k;
-    const ProfilePiece& p = free[k];
-    const double ds = std::clamp(at - p.s0, 0.0, p.s1 - p.s0);
-    return p.t0 + piece_time(ds, p.x0, std::max(0.0, p.x0 + p.slope * ds));
+  // this one, i.e. within the distance the plan travels in tau_most before and after. Taken
+  // from a profile that covers at least the plan's distances: first the relaxed problem's
+  // profile `above` (the plan is a feasible motion of the path, so it is under the optimum,
+  // which is under `above`, whose problem admits every feasible motion: so it covers less
+  // distance in any time from any place); then, while it holds, the plan's own (a plan whose
+  // own distances stay within the windows it was made with is valid as it is).
+  struct Reach {
+    Big<double> from, to;  // per interval: the arc lengths reached tau_most before its start and after its end
   };
-  const auto free_place = [&](std::size_t& k, double t) {  // and its arc length at time t (clipped to the path)
-    if (t <= 0.0) return 0.0;  // (before the start: the path's start)
-    while (k + 1 < free.size() && free[k + 1].t0 <= t) ++k;
-    const ProfilePiece& p = free[k];
-    const double va = std::sqrt(p.x0), a = 0.5 * p.slope, dt = t - p.t0, v = std::max(0.0, va + a * dt);
-    return std::min(p.s1, p.s0 + 0.5 * (va + v) * dt);
-  };
-  Big<std::size_t> lo(count), hi(count);
-  {
+  const auto reach_of = [&](const Big<ProfilePiece>& prof) {
+    const auto time_at = [&](std::size_t& k, double at) {  // the profile's time at arc length `at`
+      while (k + 1 < prof.size() && prof[k].s1 <= at) ++k;
+      const ProfilePiece& p = prof[k];
+      const double ds = std::clamp(at - p.s0, 0.0, p.s1 - p.s0);
+      return p.t0 + piece_time(ds, p.x0, std::max(0.0, p.x0 + p.slope * ds));
+    };
+    const auto place_at = [&](std::size_t& k, double t) {  // and its arc length at time t (clipped to the path)
+      if (t <= 0.0) return 0.0;  // (before the start: the path's start)
+      while (k + 1 < prof.size() && prof[k + 1].t0 <= t) ++k;
+      const ProfilePiece& p = prof[k];
+      const double va = std::sqrt(p.x0), a = 0.5 * p.slope, dt = t - p.t0, v = std::max(0.0, va + a * dt);
+      return std::min(p.s1, p.s0 + 0.5 * (va + v) * dt);
+    };
+    Reach r{Big<double>(count), Big<double>(count)};
     std::size_t k0 = 0, k1 = 0, p0 = 0, p1 = 0;
+    for (std::size_t j = 0; j < count; ++j) {
+      r.from[j] = prof.empty() ? 0.0 : place_at(p0, time_at(k0, s[j]) - tau_most);
+      r.to[j] = prof.empty() ? travelled_ : place_at(p1, time_at(k1, s[j + 1]) + tau_most);
+    }
+    return r;
+  };
+  const double start2 = m.v_start * m.v_start, end2 = m.v_end * m.v_end;
+  // The plan for windows reaching `r`: constant caps and symmetric accelerations per interval,
+  // the least of the intervals reached.
+  const auto plan_within = [&](const Reach& r) {
+    Big<std::size_t> lo(count), hi(count);
     for (std::size_t j = 0, a = 0, b = 0; j < count; ++j) {
-      const double from = free.empty() ? 0.0 : free_place(p0, free_time(k0, s[j]) - tau_most);
-      const double to = free.empty() ? travelled_ : free_place(p1, free_time(k1, s[j + 1]) + tau_most);
-      while (a < j && s[a + 1] <= from) ++a;
-      while (b + 1 < count && s[b + 1] < to) ++b;
+      while (a < j && s[a + 1] <= r.from[j]) ++a;
+      while (b + 1 < count && s[b + 1] < r.to[j]) ++b;
       lo[j] = a;
       hi[j] = std::max(b, j);
     }
-  }
-  const auto low_cap = window_minima(bottom, lo, hi), low_rise = window_minima(rise, lo, hi),
-             low_fall = window_minima(fall, lo, hi);
-  Big<Interval> plan(count);
-  Big<double> knot(count + 1);
-  const double start2 = m.v_start * m.v_start, end2 = m.v_end * m.v_end;
-  for (std::size_t j = 0; j < count; ++j) {
-    const Interval& iv = intervals[j % n];
-    Allowed al;
-    al.count = 1;
-    double cap = keep * low_cap[j];
-    // A start (end) speed is held over V0 (V1) times half the longest window: the average
-    // starts (ends) in a cruise. The window's lowest cap covers the hold before the start.
-    const bool holds_start = m.v_start > 0 && s[j] < 0.5 * m.v_start * tau_most;
-    const bool holds_end = m.v_end > 0 && s[j + 1] > travelled_ - 0.5 * m.v_end * tau_most;
-    for (const auto& [holds, x, option, v] : {std::tuple{holds_start, start2, "--v-start", m.v_start},
-                                              std::tuple{holds_end, end2, "--v-end", m.v_end}})
-      if (holds) {
-        if (cap < x * (1 - 1e-12))
-          infeasible(std::string("with --j-max, ") + option + " " + std::to_string(v) + " must be allowed over " +
-                     std::to_string(0.5 * v * tau_most) + " of path (the S-curve starts and ends in a cruise), but " +
-                     "within reach of arc length " + std::to_string(s[j]) + " the limits allow at most " +
-                     std::to_string(std::sqrt(cap)) + ": lower it, or raise --j-max");
-        cap = std::min(cap, x);
-      }
-    al.lines[0] = {cap, 0.0, iv.conservative.holding(0.0).kind, iv.conservative.holding(0.0).axis};
-    al.a_max = 0.5 * std::min(low_rise[j], low_fall[j]);
-    plan[j] = Interval{iv.segment, iv.t0, iv.t1, s[j], s[j + 1], al, al};
-  }
-  for (std::size_t at = 0; at <= count; ++at) {
-    const double before = at > 0 ? plan[at - 1].conservative.lines[0].value : kInf;
-    const double after = at < count ? plan[at].conservative.lines[0].value : kInf;
-    knot[at] = at > 0 && at < count && knot_cons[at] == 0.0 ? 0.0 : std::min(before, after);  // corners stop
-  }
-  knot[0] = std::min(knot[0], start2);
-  knot[count] = std::min(knot[count], end2);
-  const Solution solved = solve(s, plan, true, knot, {}, true);
-  if (!solved.feasible) {
-    std::size_t j = 0;
-    while (j < count && std::isfinite(solved.interval_time[j])) ++j;
-    infeasible("with --j-max, no motion within the limits found near arc length " + std::to_string(s[std::min(j, count - 1)]));
+    const auto low_cap = window_minima(bottom, lo, hi), low_rise = window_minima(rise, lo, hi),
+               low_fall = window_minima(fall, lo, hi);
+    Big<Interval> plan(count);
+    Big<double> knot(count + 1);
+    for (std::size_t j = 0; j < count; ++j) {
+      const Interval& iv = intervals[j % n];
+      Allowed al;
+      al.count = 1;
+      double cap = keep * low_cap[j];
+      // A start (end) speed is held over V0 (V1) times half the longest window: the average
+      // starts (ends) in a cruise. The window's lowest cap covers the hold before the start.
+      const bool holds_start = m.v_start > 0 && s[j] < 0.5 * m.v_start * tau_most;
+      const bool holds_end = m.v_end > 0 && s[j + 1] > travelled_ - 0.5 * m.v_end * tau_most;
+      for (const auto& [holds, x, option, v] : {std::tuple{holds_start, start2, "--v-start", m.v_start},
+                                                std::tuple{holds_end, end2, "--v-end", m.v_end}})
+        if (holds) {
+          if (cap < x * (1 - 1e-12))
+            infeasible(std::string("with --j-max, ") + option + " " + std::to_string(v) + " must be allowed over " +
+                       std::to_string(0.5 * v * tau_most) + " of path (the S-curve starts and ends in a cruise), but " +
+                       "within reach of arc length " + std::to_string(s[j]) + " the limits allow at most " +
+                       std::to_string(std::sqrt(cap)) + ": lower it, or raise --j-max");
+          cap = std::min(cap, x);
+        }
+      al.lines[0] = {cap, 0.0, iv.conservative.holding(0.0).kind, iv.conservative.holding(0.0).axis};
+      al.a_max = 0.5 * std::min(low_rise[j], low_fall[j]);
+      plan[j] = Interval{iv.segment, iv.t0, iv.t1, s[j], s[j + 1], al, al};
+    }
+    for (std::size_t at = 0; at <= count; ++at) {
+      const double before = at > 0 ? plan[at - 1].conservative.lines[0].value : kInf;
+      const double after = at < count ? plan[at].conservative.lines[0].value : kInf;
+      knot[at] = at > 0 && at < count && knot_cons[at] == 0.0 ? 0.0 : std::min(before, after);  // corners stop
+    }
+    knot[0] = std::min(knot[0], start2);
+    knot[count] = std::min(knot[count], end2);
+    Solution solved = solve(s, plan, true, knot, {}, true);
+    if (!solved.feasible) {
+      std::size_t j = 0;
+      while (j < count && std::isfinite(solved.interval_time[j])) ++j;
+      infeasible("with --j-max, no motion within the limits found near arc length " + std::to_string(s[std::min(j, count - 1)]));
+    }
+    return solved;
+  };
+  // First the windows of `above`; then windows between those a plan was made with and the plan's
+  // own reach (which is less), kept when the new plan's reach stays within them and it is faster:
+  // halfway, else closer to the windows that held (a few solves in all).
+  Reach made = reach_of(above);
+  Solution solved = plan_within(made);
+  double keep_share = 0.5;  // of the windows that held, the rest from the plan's own reach
+  for (int round = 0; round < 6; ++round) {
+    const Reach own = reach_of(solved.pieces);
+    Reach trial{Big<double>(count), Big<double>(count)};
+    for (std::size_t j = 0; j < count; ++j) {
+      trial.from[j] = own.from[j] + keep_share * (made.from[j] - own.from[j]);
+      trial.to[j] = own.to[j] + keep_share * (made.to[j] - own.to[j]);
+    }
+    Solution next = plan_within(trial);
+    const Reach covered = reach_of(next.pieces);
+    bool holds = next.total < solved.total;
+    for (std::size_t j = 0; j < count && holds; ++j) holds = covered.from[j] >= trial.from[j] && covered.to[j] <= trial.to[j];
+    if (holds) {
+      solved = std::move(next);
+      made = std::move(trial);
+    } else {
+      keep_share = 0.5 * (1.0 + keep_share);
+    }
   }
   // The ends must be cruises at V0, V1 for half of the longest window.
   const auto cruises = [&](double from, double to, double v) {

@@ -28,7 +28,8 @@
 // before and after, so the plan keeps, on each interval, the lowest cap and the narrowest
 // acceleration range within the distance it can travel in tau on either side (the range valid
 // for every x under the caps; that distance from the relaxed problem's profile, which is above
-// every feasible motion): an average of speeds under a cap stays under it, an average of
+// every feasible motion, then from the plan's own while its own distances stay within the
+// ones it was made with): an average of speeds under a cap stays under it, an average of
 // accelerations in a range stays in it, so every limit holds at every instant of the averaged
 // motion too. The plan
 // stops for 2 A / J at each corner (so the average comes to rest there), and a start or end speed
