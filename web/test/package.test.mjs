@@ -145,6 +145,7 @@ const parityCases = [
   [walk3, {}, { count: 77, rule: 'speed', speedExpr: '1 + z*z', duration: 3 }],
   [walk2, {}, { rule: 'limits', vMax: 2, aMax: 1, aNormal: 0.8, fps: 30 }],
   [walk3, { curve: 'catmull-rom' }, { rule: 'limits', vMax: 1.5, aMax: 0.7, axisVMax: [1, 1, 0.6], count: 150, method: 'fast' }],
+  [walk2, {}, { rule: 'limits', vMax: 2, aMax: 1, aNormal: 0.8, jMax: 3, vStart: 0.3, fps: 30 }],
 ];
 
 /** How far the paper's method moves its samples (fraction of the length) when the points move by
