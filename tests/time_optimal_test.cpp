@@ -114,41 +114,28 @@ TEST(TimeOptimal, CruiseAtTheNormalLimitIsTheIntegralOfTheLimitCurve) {
   EXPECT_NEAR(p.duration(), want, 1e-9 * want);
 }
 
-TEST(TimeOptimal, EachAxisVelocityLimitBinds) {
-  // A diagonal line: |v T_x| = v cos(30 deg) <= 2 binds before v-max.
-  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+// A straight diagonal at 30 degrees, L = 10, and each per-axis limit binding on it in turn:
+//   - velocity: |v T_i| <= X_i binds before v-max 100: the cruise is X_i / |T_i|, reached at
+//     a-max 1 and left again (v^2 / A <= L), T = L / v + v;
+//   - acceleration: |a_t T_i| <= A_i (a line has no normal part) lets the tangential
+//     acceleration reach A_i / |T_i| only, under a-max 10: T = L / V + V / a with V = 2.
+TEST(TimeOptimal, EachAxisLimitBinds) {
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6), L = 10.0;
   const CubicSpline<2> sp = fit_cubic_spline<2>(test::to_vecs<2>({{0, 0}, {5 * c, 5 * s}, {10 * c, 10 * s}}), {});
   const ArcLengthTable<2> table(sp);
-  for (int axis = 0; axis < 2; ++axis) {
-    MachineLimits m;
-    m.v_max = 100.0;
-    m.a_max = 1.0;
-    m.axis_v_max = {100.0, 100.0};
-    m.axis_v_max[static_cast<std::size_t>(axis)] = 1.0;
-    const TimeOptimalProfile<2> p(table, m);
-    const double v = 1.0 / (axis == 0 ? c : s), L = 10.0;
-    const double want = L / v + v;  // accelerate at 1 to v and back: v^2 / A <= L
-    EXPECT_NEAR(p.duration(), want, 1e-9 * want) << axis;
-  }
-}
-
-TEST(TimeOptimal, EachAxisAccelerationLimitBinds) {
-  // The same diagonal: |a_t T_i| <= A_i (no normal part on a line) lets the tangential
-  // acceleration reach A_i / |T_i| only, under a-max.
-  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
-  const CubicSpline<2> sp = fit_cubic_spline<2>(test::to_vecs<2>({{0, 0}, {5 * c, 5 * s}, {10 * c, 10 * s}}), {});
-  const ArcLengthTable<2> table(sp);
-  for (int axis = 0; axis < 2; ++axis) {
-    MachineLimits m;
-    m.v_max = 2.0;
-    m.a_max = 10.0;
-    m.axis_a_max = {100.0, 100.0};
-    m.axis_a_max[static_cast<std::size_t>(axis)] = 0.5;
-    const TimeOptimalProfile<2> p(table, m);
-    const double a = 0.5 / (axis == 0 ? c : s), L = 10.0, v = m.v_max;
-    const double want = L / v + v / a;  // v^2 / a <= L
-    EXPECT_NEAR(p.duration(), want, 1e-9 * want) << axis;
-  }
+  for (const bool velocity : {true, false})
+    for (std::size_t axis = 0; axis < 2; ++axis) {
+      MachineLimits m;
+      m.v_max = velocity ? 100.0 : 2.0;
+      m.a_max = velocity ? 1.0 : 10.0;
+      std::vector<double>& limits = velocity ? m.axis_v_max : m.axis_a_max;
+      limits = {100.0, 100.0};
+      limits[axis] = velocity ? 1.0 : 0.5;
+      const TimeOptimalProfile<2> p(table, m);
+      const double share = axis == 0 ? c : s;  // |T_i|
+      const double want = velocity ? L / (1.0 / share) + 1.0 / share : L / m.v_max + m.v_max / (0.5 / share);
+      EXPECT_NEAR(p.duration(), want, 1e-9 * want) << (velocity ? "velocity" : "acceleration") << " axis " << axis;
+    }
 }
 
 // The limit curve: v-max on a line; sqrt(AN / kappa) on a circle, and sqrt(A_y / |c_y|) for the
@@ -244,9 +231,18 @@ TEST(TimeOptimal, StraightLineWithAJerkLimitIsTheSCurve) {
   }
 }
 
-// Start and end speeds with a jerk limit: the motion starts and ends at them with no
-// acceleration, the jerk within J throughout (second differences of the speed at 1 kHz), and it
-// takes no less than the J-free optimum.
+/// The jerk-limited motion starts and ends at its speeds with no acceleration, and takes no less
+/// than the J-free optimum.
+void expect_ends(const TimeOptimalProfile<2>& p, double v_start, double v_end) {
+  EXPECT_NEAR(p.at(0.0).speed, v_start, 1e-12);
+  EXPECT_NEAR(p.at(0.0).accel, 0.0, 1e-12);
+  EXPECT_NEAR(p.at(0.0).s, 0.0, 1e-12);
+  EXPECT_NEAR(p.at(p.duration() * (1 - 1e-15)).speed, v_end, 1e-9);
+  EXPECT_GE(p.duration(), p.free_duration());
+}
+
+// Start and end speeds with a jerk limit: the ends as above, the jerk within J throughout
+// (second differences of the speed at 1 kHz).
 TEST(TimeOptimal, JerkLimitedStartAndEndSpeeds) {
   const CubicSpline<2> sp = line(10.0);
   const ArcLengthTable<2> table(sp);
@@ -257,18 +253,14 @@ TEST(TimeOptimal, JerkLimitedStartAndEndSpeeds) {
   m.v_start = 1.0;
   m.v_end = 0.5;
   const TimeOptimalProfile<2> p(table, m);
-  EXPECT_NEAR(p.at(0.0).speed, 1.0, 1e-12);
-  EXPECT_NEAR(p.at(0.0).accel, 0.0, 1e-12);
-  EXPECT_NEAR(p.at(0.0).s, 0.0, 1e-12);
-  EXPECT_NEAR(p.at(p.duration() * (1 - 1e-15)).speed, 0.5, 1e-9);
-  EXPECT_GE(p.duration(), p.free_duration());
+  expect_ends(p, 1.0, 0.5);
   const double dt = 1e-3, speed_rounding = 2 * 2.2e-16 * (10.0 / p.jerk_window() + m.v_max);  // as below
   for (double t = dt; t + dt < p.duration(); t += dt) {
     const double second = std::fabs(p.at(t + dt).speed - 2 * p.at(t).speed + p.at(t - dt).speed) / (dt * dt);
     EXPECT_LE(second, *m.j_max * (1 + 1e-9) + 4 * speed_rounding / (dt * dt)) << t;
   }
-  // Two laps of a closed circle, through the seam at speed: the same at both ends, the normal
-  // acceleration within its limit at 100 Hz, the jerk at most J.
+  // Two laps of a closed circle, through the seam at speed: the ends as above, the peaks of the
+  // normal acceleration and the jerk within their limits.
   const CubicSpline<2> ring = circle(10.0);
   const ArcLengthTable<2> ring_table(ring);
   MachineLimits r;
@@ -279,10 +271,7 @@ TEST(TimeOptimal, JerkLimitedStartAndEndSpeeds) {
   r.v_start = 0.5;
   r.v_end = 0.25;
   const TimeOptimalProfile<2> q(ring_table, r, 2);
-  EXPECT_NEAR(q.at(0.0).speed, 0.5, 1e-12);
-  EXPECT_NEAR(q.at(0.0).accel, 0.0, 1e-12);
-  EXPECT_NEAR(q.at(q.duration() * (1 - 1e-15)).speed, 0.25, 1e-9);
-  EXPECT_GE(q.duration(), q.free_duration());
+  expect_ends(q, 0.5, 0.25);
   EXPECT_LE(q.peaks().jerk.value, 0.7 * (1 + 1e-12));
   EXPECT_LE(q.peaks().a_normal.value, 0.8 * (1 + 1e-9));
   EXPECT_GT(q.peaks().speed.value, 2.0) << "at speed through the seam";
