@@ -256,7 +256,9 @@ TEST_F(Cli, LimitsHoldBetweenSamplesOnRandomCurvesIn2DAnd3D) {
       }
       EXPECT_LE(std::sqrt(chord) / h, vmax * (tol + slack)) << trial << " k " << k;
       EXPECT_LE(std::fabs(v[k] - v[k - 1]) / h, amax * (tol + slack)) << trial << " k " << k;
-      if (jerk) EXPECT_LE(std::fabs(acc[k] - acc[k - 1]) / h, jmax * (tol + slack)) << trial << " k " << k;
+      if (jerk) {
+        EXPECT_LE(std::fabs(acc[k] - acc[k - 1]) / h, jmax * (tol + slack)) << trial << " k " << k;
+      }
     }
   }
 }
@@ -276,7 +278,9 @@ TEST_F(Cli, JerkLimitedTimeIsTheSameAtEveryFrameRateAndNoLessThanWithoutIt) {
     EXPECT_NEAR(l["jerk_excess_rel"].get<double>(), (T - free) / free, 1e-12);
     EXPECT_LE(l["peaks"]["jerk"]["value"].get<double>(), 1.5 * (1 + 1e-9));
     EXPECT_GT(l["jerk_window"].get<double>(), 0.0);
-    if (first) EXPECT_EQ(T, *first) << fps;
+    if (first) {
+      EXPECT_EQ(T, *first) << fps;
+    }
     first = T;
   }
   for (const std::vector<std::string>& bad :

@@ -409,7 +409,9 @@ void check_every_limit_between_samples(std::uint64_t seed, std::optional<double>
     }
     // The jerk-limited motion keeps the axis accelerations a little under their limits (the
     // range it keeps must stay open at the caps): there the jerk is what binds.
-    if (!jerk) EXPECT_GT(binding, 10u) << "an axis acceleration limit binds somewhere";
+    if (!jerk) {
+      EXPECT_GT(binding, 10u) << "an axis acceleration limit binds somewhere";
+    }
     std::size_t jerk_binding = 0;
     for (double t = dt; t + dt < p.duration(); t += dt) {
       EXPECT_LE(std::fabs(p.at(t + dt).speed - p.at(t).speed) / dt, *m.a_max * (1 + 1e-9));
@@ -422,7 +424,9 @@ void check_every_limit_between_samples(std::uint64_t seed, std::optional<double>
       EXPECT_LE(second, *jerk * (1 + 1e-9) + 4 * speed_rounding / (dt * dt)) << t;
       jerk_binding += second > 0.99 * *jerk;
     }
-    if (jerk) EXPECT_GT(jerk_binding, 10u) << "the jerk limit binds somewhere";
+    if (jerk) {
+      EXPECT_GT(jerk_binding, 10u) << "the jerk limit binds somewhere";
+    }
   }
 }
 
