@@ -748,7 +748,6 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
   }
   j.plan.push_back({t, travelled_, m.v_end, 0.0, area});  // the hold after the end
   j.plan_duration = t;
-  j.plan_length = travelled_;
   j.v_start = m.v_start;
   j.v_end = m.v_end;
   // The window: the least tau whose largest change of the plan's acceleration over tau is at

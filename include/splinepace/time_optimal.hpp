@@ -31,9 +31,9 @@
 // every feasible motion, then from the plan's own while its own distances stay within the
 // ones it was made with): an average of speeds under a cap stays under it, an average of
 // accelerations in a range stays in it, so every limit holds at every instant of the averaged
-// motion too. The plan
-// stops for 2 A / J at each corner (so the average comes to rest there), and a start or end speed
-// above 0 is held for V0 tau (V1 tau) of path. Not time-optimal (third-order optimality is open
+// motion too. The plan stops for 2 A / J at each corner (so the average comes to rest there),
+// and holds a start or end speed above 0 over V0 A / J (V1 A / J) of path (so the average starts
+// and ends in a cruise, with no acceleration). Not time-optimal (third-order optimality is open
 // research): duration() is the plan's time plus tau (less tau/2 for each end that is not at
 // rest); free_duration() is the J-free optimum beside it. On a straight line from rest to rest
 // that cruises this is the classical S-curve, T = L/V + V/A + A/J.
@@ -108,7 +108,7 @@ struct TimedPiece {
 };
 struct JerkMotion {
   std::vector<TimedPiece> plan;
-  double plan_duration = 0.0, plan_length = 0.0, v_start = 0.0, v_end = 0.0;
+  double plan_duration = 0.0, v_start = 0.0, v_end = 0.0;
   double tau = 0.0, shift = 0.0, duration = 0.0;
 };
 }  // namespace detail
