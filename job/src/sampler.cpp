@@ -427,7 +427,7 @@ void WalkSampler<D>::summarize(nlohmann::json& j, double measured) const {
                      {"pieces", p.pieces().size()},
                      {"peaks", {{"speed", peak(peaks.speed)}, {"accel", peak(peaks.accel)}, {"a_normal", peak(peaks.a_normal)}}},
                      {"switch_points", switches}};
-    if (p.jerk_window() > 0 || std::get<LimitsRule>(spec_.rule).limits.j_max) {
+    if (std::get<LimitsRule>(spec_.rule).limits.j_max) {
       // The jerk-limited motion: the J-free optimum beside it, and how far from it.
       l["free_traversal_time"] = free;
       l["jerk_excess_rel"] = (T - free) / free;

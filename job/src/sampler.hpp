@@ -53,13 +53,13 @@ class ChunkColumns {
   std::array<double*, column_count> ptr_{};
 };
 
-/// A worker's arrays for one block, reused from block to block and path to path (fresh pages
-/// cost more than the work).
 /// The samples a worker's scratch holds: a block is placed in runs of this many, so that the
 /// scratch stays in the cache and small (a fresh 4 KiB page costs about 9 us to touch on a
 /// virtual machine: a block's worth of scratch, 90 pages, was a millisecond per worker per run).
 inline constexpr std::size_t scratch_samples = 1024;
 
+/// A worker's arrays for one run of a block, reused from run to run and path to path (fresh
+/// pages cost more than the work).
 template <int D>
 struct Scratch {
   LargeVector<Placement> at;
