@@ -40,7 +40,11 @@ FUZZ_TARGET(fit_place) {
     }
     fuzz::require(samples.back().point == spline.path_end_point(), "last sample is not P_n");
     // The fast method at a tolerance from 1 down to 1e-14 of the step (the top bits of the
-    // options byte): its build ends, its bound is finite and holds at every sample.
+    // options byte): its build ends, its bound is finite and holds at every sample, against
+    // the table's arc length, which is itself accurate to arc_length_relative_accuracy of each
+    // segment, so of the arc length s up to the sample (the bound's own rounding term counts
+    // the sample's segment only: a path with segments from 1e32 to 1e112 long went 1.45 times
+    // past it at the rounding floor, 7e-14 of L).
     {
       const double step = L / static_cast<double>(count - 1);
       const FastInverse<2> inverse(table, std::pow(10.0, -2.0 * ((o / 36) % 8)) * step);
@@ -51,7 +55,9 @@ FUZZ_TARGET(fit_place) {
         const Sample<2> f = placer.place(uniform_target(k, count, L));
         const double s = table.length_at(SegmentParam{f.segment, f.t});
         fuzz::require(all_finite(f.point), "fast sample not finite");
-        fuzz::require(std::fabs(s - f.target) <= inverse.error_bound() + 8 * DBL_EPSILON * L, "fast bound broken");
+        fuzz::require(std::fabs(s - f.target) <= inverse.error_bound() + 8 * arc_length_relative_accuracy * s +
+                                                       8 * DBL_EPSILON * L,
+                      "fast bound broken");
       }
     }
     try {
