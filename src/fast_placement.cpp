@@ -250,6 +250,10 @@ FastInverse<D>::FastInverse(const ArcLengthTable<D>& table, double tolerance) : 
     }
   }
   end_ = table.path_length();
+  // A path whose length is near the largest double (1e308) overflows the pieces' errors.
+  if (!std::isfinite(bound_))
+    throw Error(ErrorCode::computation_failed, "the fast method's error bound overflows on this path (length " +
+                                                   std::to_string(end_) + "): use the exact method");
 }
 
 template <int D>

@@ -48,7 +48,8 @@ template <int D>
 class FastInverse {
  public:
   /// Holds a pointer to the table: the table (and its spline) must outlive this.
-  /// @throws Error (invalid_argument) unless tolerance > 0 and finite.
+  /// @throws Error (invalid_argument) unless tolerance > 0 and finite; (computation_failed) where the
+  ///         bound overflows (a path about 1e308 long).
   FastInverse(const ArcLengthTable<D>& table, double tolerance);
 
   const ArcLengthTable<D>& table() const { return *table_; }
