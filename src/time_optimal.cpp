@@ -533,6 +533,16 @@ Solution solve(const Big<double>& s, const Big<Interval>& intervals, bool conser
   return out;
 }
 
+/// Where a piece of constant acceleration is `dt` after its start, and at what speed: the
+/// distance is the mean speed times the time (held at its end, at rest if it brakes to 0).
+struct Along {
+  double s, v, a;
+};
+Along along(const ProfilePiece& p, double dt) {
+  const double va = std::sqrt(p.x0), a = 0.5 * p.slope, v = std::max(0.0, va + a * dt);
+  return {std::min(p.s1, p.s0 + 0.5 * (va + v) * dt), v, a};
+}
+
 /// The plan of a jerk-limited motion at time u: the integral of s from time 0, s, v, a (held at
 /// the start speed before 0, at the end speed after the plan's end).
 struct PlanState {
@@ -585,7 +595,7 @@ Big<double> window_minima(const Big<double>& value, const Big<std::size_t>& lo, 
 /// The jerk-limited motion (time_optimal.hpp): the plan under the bounds tightened over the
 /// longest window, on the J-free profile's final intervals `s` (laps laid out), and its window.
 detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& intervals, const Big<double>& knot_cons,
-                                const Big<ProfilePiece>& above, const MachineLimits& m, double travelled_) {
+                                const Big<ProfilePiece>& above, const MachineLimits& m, double travelled) {
   const double J = *m.j_max;
   // The largest |a_t| the limits allow: a-max, and |a_t| <= |a| <= |(A_1, .., A_D)| from the
   // axes (the acceleration is a_t T + v^2 c, c normal to T). The window is at most twice that
@@ -629,15 +639,13 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
     const auto place_at = [&](std::size_t& k, double t) {  // and its arc length at time t (clipped to the path)
       if (t <= 0.0) return 0.0;  // (before the start: the path's start)
       while (k + 1 < prof.size() && prof[k + 1].t0 <= t) ++k;
-      const ProfilePiece& p = prof[k];
-      const double va = std::sqrt(p.x0), a = 0.5 * p.slope, dt = t - p.t0, v = std::max(0.0, va + a * dt);
-      return std::min(p.s1, p.s0 + 0.5 * (va + v) * dt);
+      return along(prof[k], t - prof[k].t0).s;
     };
     Reach r{Big<double>(count), Big<double>(count)};
     std::size_t k0 = 0, k1 = 0, p0 = 0, p1 = 0;
     for (std::size_t j = 0; j < count; ++j) {
       r.from[j] = prof.empty() ? 0.0 : place_at(p0, time_at(k0, s[j]) - tau_most);
-      r.to[j] = prof.empty() ? travelled_ : place_at(p1, time_at(k1, s[j + 1]) + tau_most);
+      r.to[j] = prof.empty() ? travelled : place_at(p1, time_at(k1, s[j + 1]) + tau_most);
     }
     return r;
   };
@@ -664,7 +672,7 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
       // A start (end) speed is held over V0 (V1) times half the longest window: the average
       // starts (ends) in a cruise. The window's lowest cap covers the hold before the start.
       const bool holds_start = m.v_start > 0 && s[j] < 0.5 * m.v_start * tau_most;
-      const bool holds_end = m.v_end > 0 && s[j + 1] > travelled_ - 0.5 * m.v_end * tau_most;
+      const bool holds_end = m.v_end > 0 && s[j + 1] > travelled - 0.5 * m.v_end * tau_most;
       for (const auto& [holds, x, option, v] : {std::tuple{holds_start, start2, "--v-start", m.v_start},
                                                 std::tuple{holds_end, end2, "--v-end", m.v_end}})
         if (holds) {
@@ -700,20 +708,21 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
   Reach made = reach_of(above);
   Solution solved = plan_within(made);
   double keep_share = 0.5;  // of the windows that held, the rest from the plan's own reach
+  Reach own = reach_of(solved.pieces);
   for (int round = 0; round < 6; ++round) {
-    const Reach own = reach_of(solved.pieces);
     Reach trial{Big<double>(count), Big<double>(count)};
     for (std::size_t j = 0; j < count; ++j) {
       trial.from[j] = own.from[j] + keep_share * (made.from[j] - own.from[j]);
       trial.to[j] = own.to[j] + keep_share * (made.to[j] - own.to[j]);
     }
     Solution next = plan_within(trial);
-    const Reach covered = reach_of(next.pieces);
+    Reach covered = reach_of(next.pieces);
     bool holds = next.total < solved.total;
     for (std::size_t j = 0; j < count && holds; ++j) holds = covered.from[j] >= trial.from[j] && covered.to[j] <= trial.to[j];
     if (holds) {
       solved = std::move(next);
       made = std::move(trial);
+      own = std::move(covered);
     } else {
       keep_share = 0.5 * (1.0 + keep_share);
     }
@@ -727,7 +736,7 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
   if (m.v_start > 0 && !cruises(0.0, 0.5 * m.v_start * tau_most, m.v_start))
     infeasible("with --j-max, --v-start " + std::to_string(m.v_start) + " cannot be held for the first " +
                std::to_string(0.5 * m.v_start * tau_most) + " of path (the S-curve starts in a cruise): the motion must brake there");
-  if (m.v_end > 0 && !cruises(travelled_ - 0.5 * m.v_end * tau_most, travelled_, m.v_end))
+  if (m.v_end > 0 && !cruises(travelled - 0.5 * m.v_end * tau_most, travelled, m.v_end))
     infeasible("with --j-max, --v-end " + std::to_string(m.v_end) + " cannot be held for the last " +
                std::to_string(0.5 * m.v_end * tau_most) + " of path (the S-curve ends in a cruise)");
   // The plan in time: constant acceleration per piece, a stop of the longest window at each
@@ -746,7 +755,7 @@ detail::JerkMotion jerk_limited(const Big<double>& s, const Big<Interval>& inter
     if (ds > 0) add(p.s0, v0, 0.5 * p.slope, 2.0 * ds / (v0 + v1));
     if (p.x1 == 0.0 && k + 1 < solved.pieces.size()) add(p.s1, 0.0, 0.0, tau_most);
   }
-  j.plan.push_back({t, travelled_, m.v_end, 0.0, area});  // the hold after the end
+  j.plan.push_back({t, travelled, m.v_end, 0.0, area});  // the hold after the end
   j.plan_duration = t;
   j.v_start = m.v_start;
   j.v_end = m.v_end;
@@ -968,11 +977,8 @@ typename TimeOptimalProfile<D>::State TimeOptimalProfile<D>::at(double t) const 
   }
   const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t, [](double v, const ProfilePiece& p) { return v < p.t0; });
   const ProfilePiece& p = *(it - 1);
-  const double va = std::sqrt(p.x0), a = 0.5 * p.slope, dt = t - p.t0;
-  const double v = std::max(0.0, va + a * dt);
-  // Constant acceleration: the distance is the mean speed times the time.
-  const double s = std::min(p.s1, p.s0 + 0.5 * (va + v) * dt);
-  return {s, v, a};
+  const Along x = along(p, t - p.t0);
+  return {x.s, x.v, x.a};
 }
 
 template <int D>
@@ -1042,10 +1048,10 @@ typename TimeOptimalProfile<D>::Peaks TimeOptimalProfile<D>::peaks() const {
     for (const double t : {times[q], mid, times[q + 1]}) {
       const State st = at(t);
       record(st.s, st.speed * st.speed, st.accel);
-    }
-    if (j.tau > 0) {
-      const double u = mid + j.shift;
-      bump(k.jerk, std::fabs(plan_at(j, u).a - plan_at(j, u - j.tau).a) / j.tau, at(mid).s);
+      if (t == mid && j.tau > 0) {
+        const double u = mid + j.shift;
+        bump(k.jerk, std::fabs(plan_at(j, u).a - plan_at(j, u - j.tau).a) / j.tau, st.s);
+      }
     }
   }
   return k;
